@@ -4,64 +4,163 @@
 #include "sph/ghosts.h"
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
+#include "sph/stencil.h"
 
 #include <math.h>
 #include <stdio.h>
 
 typedef double (*kernel_shape)(double q);
 
-/* sum_b m_b W(|x_a - x_b|, h_a) over one block's window [lo, hi), for the
- * kernel shape f (inlined: each kernel gets its own vectorised loop). */
-KERNEL_INLINE double density_block(kernel_shape f, double norm,
-                                   const double *restrict x,
-                                   const double *restrict m, double xi,
-                                   double hinv, int lo, int hi) {
+/* sum_b m_b W(|x_a - x_b|, h_a) over the ghosts [lo, hi) of particle i
+ * (a short window, found by search), for the kernel shape f. */
+KERNEL_INLINE double density_window(kernel_shape f, double norm,
+                                    const double *restrict x,
+                                    const double *restrict m, double xi,
+                                    double hinv, int lo, int hi) {
   const double scale = norm * hinv;
   double rho = 0.0;
-#pragma omp simd reduction(+ : rho)
   for (int j = lo; j < hi; j++)
     rho += m[j] * (scale * f(fabs(xi - x[j]) * hinv));
   return rho;
 }
 
-KERNEL_INLINE double density_of_kernel(kernel_shape f, double norm,
-                                       const struct particles *p, int i,
-                                       const struct neighbour_window *w) {
-  const double hinv = 1.0 / p->h[i];
-  double rho = density_block(f, norm, p->x, p->m, p->x[i], hinv, w->lo, w->hi);
-  if (w->ghi > w->glo)
-    rho += density_block(f, norm, p->x, p->m, p->x[i], hinv, w->glo, w->ghi);
-  return rho;
+/* One block's work: its particles [start, end) and their trial h. */
+struct density_block {
+  int start, end;
+  int width;                    /* the stencil half-width in use */
+  int glo, ghi;                 /* ghost window of the last edge particle */
+  double h[STENCIL_BLOCK];      /* trial h of each particle */
+  double hinv[STENCIL_BLOCK];   /* 1 / h */
+  double reach[STENCIL_BLOCK];  /* support h: the gather's reach */
+  double rho[STENCIL_BLOCK];    /* the sum (1) for that h */
+};
+
+/* rho_i = sum_{k=-K..K} m_{i+k} W(|x_i - x_{i+k}|, h_i)   (1), in order of
+ * increasing k for each i: one vectorised loop over the block per offset. */
+KERNEL_INLINE void density_offsets(kernel_shape f, double norm,
+                                   const struct particles *p,
+                                   struct density_block *blk) {
+  const double *restrict x = p->x, *restrict m = p->m;
+  const double *restrict hinv = blk->hinv;
+  double *restrict rho = blk->rho;
+  const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
+  for (int i = 0; i < e - s; i++)
+    rho[i] = 0.0;
+  for (int k = -K; k <= K; k++) {
+    const int from = s > -k ? s : -k, to = e < n - k ? e : n - k;
+#pragma omp simd
+    for (int i = from; i < to; i++)
+      rho[i - s] += m[i + k] * (norm * hinv[i - s] *
+                                f(fabs(x[i] - x[i + k]) * hinv[i - s]));
+  }
 }
 
-static double density_of(const struct particles *p, int i,
-                         const struct neighbour_window *w) {
+/* The ghosts' part of (1), for the few particles whose reach passes the
+ * ends of the real particles (every ghost lies outside [x_0, x_{n-1}]). */
+KERNEL_INLINE void density_ghosts(kernel_shape f, double norm,
+                                  const struct particles *p,
+                                  struct density_block *blk) {
+  const double *x = p->x;
+  const int n = p->n, end = p->n + p->nghost;
+  for (int i = blk->start; i < blk->end; i++) {
+    const int b = i - blk->start;
+    if (x[i] - blk->reach[b] >= x[0] && x[i] + blk->reach[b] <= x[n - 1])
+      continue;
+    blk->glo = neighbours_first_above(x, n, end, x[i] - blk->reach[b], blk->glo);
+    blk->ghi = neighbours_first_at_least(x, n, end, x[i] + blk->reach[b], blk->ghi);
+    blk->rho[b] += density_window(f, norm, x, p->m, x[i], blk->hinv[b],
+                                  blk->glo, blk->ghi);
+  }
+}
+
+KERNEL_INLINE void density_of_kernel(kernel_shape f, double norm,
+                                     const struct particles *p,
+                                     struct density_block *blk) {
+  density_offsets(f, norm, p, blk);
+  if (p->nghost > 0)
+    density_ghosts(f, norm, p, blk);
+}
+
+/* The sums (1) of a block for its trial h (each kernel gets its own
+ * vectorised loops). */
+static void density_of(const struct particles *p, struct density_block *blk) {
   const double norm = kernel_info(p->kernel)->norm;
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    return density_of_kernel(kernel_quintic_f, norm, p, i, w);
+    density_of_kernel(kernel_quintic_f, norm, p, blk);
+    break;
   case KERNEL_WENDLAND_C2:
-    return density_of_kernel(kernel_wc2_f, norm, p, i, w);
+    density_of_kernel(kernel_wc2_f, norm, p, blk);
+    break;
   case KERNEL_WENDLAND_C4:
-    return density_of_kernel(kernel_wc4_f, norm, p, i, w);
+    density_of_kernel(kernel_wc4_f, norm, p, blk);
+    break;
   default:
-    return density_of_kernel(kernel_cubic_f, norm, p, i, w);
+    density_of_kernel(kernel_cubic_f, norm, p, blk);
   }
 }
 
-void density_sum(struct particles *p) {
-  const int n = p->n;
-#pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
-  {
-    struct neighbour_window w = {-1, -1, -1, -1};
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; i++) {
-      if (w.lo < 0)
-        w = neighbours_start(p, i);
-      neighbours_gather(p, i, &w);
-      p->rho[i] = density_of(p, i, &w); /* (1) */
-    }
+/* Sets the block's trial h (hinv, reach), and a stencil width that
+ * covers it. */
+static void density_set_h(const struct particles *p, struct density_block *blk) {
+  const int len = blk->end - blk->start;
+  for (int b = 0; b < len; b++) {
+    blk->hinv[b] = 1.0 / blk->h[b];
+    blk->reach[b] = p->support * blk->h[b];
   }
+  if (!stencil_covers(p->x, p->n, blk->start, blk->end, blk->reach, blk->width))
+    blk->width = stencil_half_width(p->x, p->n, blk->start, blk->end,
+                                    blk->reach, blk->width);
+}
+
+/* Block b: "h from (7), then rho from (1)", iterations times (update_h),
+ * or once with the h it has. rho_a depends only on h_a (eq. 1 is a
+ * gather), so doing the iterations block by block gives the same numbers
+ * as that many sweeps over all particles, in one pass through memory. */
+static void density_block_compute(const struct params *par, double hfac,
+                                  struct particles *p, int b, int iterations,
+                                  int update_h, density_finish_fn finish) {
+  struct density_block blk;
+  blk.start = b * STENCIL_BLOCK;
+  blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
+  blk.width = p->gather_width[b];
+  blk.glo = blk.ghi = p->n;
+  const int len = blk.end - blk.start;
+  const double *m = p->m + blk.start;
+  for (int it = 0; it < iterations; it++) {
+    const double *rho = it == 0 ? p->rho + blk.start : blk.rho;
+    for (int k = 0; k < len; k++) /* (7), ndim = 1 */
+      blk.h[k] = update_h ? hfac * m[k] / rho[k] : p->h[blk.start + k];
+    density_set_h(p, &blk);
+    density_of(p, &blk);
+  }
+  for (int k = 0; k < len; k++) {
+    p->h[blk.start + k] = blk.h[k];
+    p->rho[blk.start + k] = blk.rho[k];
+  }
+  /* the smallest width for the final h (the pair loop's input and the
+   * next call's first guess); blk.width covers it */
+  if (blk.width > 0 &&
+      stencil_covers(p->x, p->n, blk.start, blk.end, blk.reach, blk.width - 1))
+    blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.reach,
+                                   blk.width - 1);
+  p->gather_width[b] = blk.width;
+  if (finish)
+    finish(par, p, blk.start, blk.end);
+}
+
+static void density_blocks(const struct params *par, double hfac,
+                           struct particles *p, int iterations, int update_h,
+                           density_finish_fn finish) {
+  const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++)
+    density_block_compute(par, hfac, p, b, iterations, update_h, finish);
+  stencil_pair_widths(p->gather_width, nblocks, p->pair_width);
+}
+
+void density_sum(struct particles *p) {
+  density_blocks(NULL, 0.0, p, 1, 0, NULL); /* (1) with the h it has */
 }
 
 void density_update_h(const struct params *par, struct particles *p) {
@@ -71,28 +170,26 @@ void density_update_h(const struct params *par, struct particles *p) {
     p->h[i] = par->hfac * p->m[i] / p->rho[i]; /* (7), ndim = 1 */
 }
 
-/* The iteration for each particle on its own: rho_a depends only on h_a
- * (eq. 1 is a gather), so "h from (7), then rho from (1)", nh_iter times,
- * per particle gives the same numbers as nh_iter sweeps over all of them,
- * in one pass through memory. */
-static void density_iterate_fused(const struct params *par,
-                                  struct particles *p, int iterations) {
-  const int n = p->n;
-  const double hfac = par->hfac;
-#pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
-  {
-    struct neighbour_window w = {-1, -1, -1, -1};
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; i++) {
-      if (w.lo < 0)
-        w = neighbours_start(p, i);
-      for (int k = 0; k < iterations; k++) {
-        p->h[i] = hfac * p->m[i] / p->rho[i]; /* (7), ndim = 1 */
-        neighbours_gather(p, i, &w);
-        p->rho[i] = density_of(p, i, &w); /* (1) */
-      }
-    }
+/* The widths of the blocks for the h the particles have, then finish
+ * (after the gradh solver, which finds its own neighbours, and after the
+ * periodic sweeps). */
+static void density_measure_widths(const struct params *par,
+                                   struct particles *p,
+                                   density_finish_fn finish) {
+  const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++) {
+    const int start = b * STENCIL_BLOCK;
+    const int end = start + STENCIL_BLOCK < p->n ? start + STENCIL_BLOCK : p->n;
+    double reach[STENCIL_BLOCK];
+    for (int i = start; i < end; i++)
+      reach[i - start] = p->support * p->h[i];
+    p->gather_width[b] =
+        stencil_half_width(p->x, p->n, start, end, reach, p->gather_width[b]);
+    if (finish)
+      finish(par, p, start, end);
   }
+  stencil_pair_widths(p->gather_width, nblocks, p->pair_width);
 }
 
 /* ---- gradh = 1: h and rho solved together (Price 2012, sec. 2.3) ---- */
@@ -164,7 +261,7 @@ static int solve_h(const struct params *par, struct particles *p, int i,
  * start, a particle whose h grew past them is solved again with ghosts
  * for the new h. Returns 0, or -1 with a message. */
 static int density_solve_gradh(const struct params *par, int periodic,
-                               struct particles *p) {
+                               struct particles *p, density_finish_fn finish) {
   const int n = p->n;
   for (int attempt = 0; attempt < 8; attempt++) {
     const double reach_h = particles_max_h(p);
@@ -190,8 +287,10 @@ static int density_solve_gradh(const struct params *par, int periodic,
               (int)NEWTON_MAX_ITER);
       return -1;
     }
-    if (!periodic || particles_max_h(p) <= reach_h)
+    if (!periodic || particles_max_h(p) <= reach_h) {
+      density_measure_widths(par, p, finish);
       return 0;
+    }
   }
   fprintf(stderr, "sph1d: error: h keeps growing past the periodic ghosts\n");
   return -1;
@@ -203,12 +302,12 @@ static void set_omega_one(struct particles *p) {
 }
 
 int density_compute(const struct params *par, int periodic,
-                    struct particles *p) {
+                    struct particles *p, density_finish_fn finish) {
   if (par->gradh)
-    return density_solve_gradh(par, periodic, p);
+    return density_solve_gradh(par, periodic, p, finish);
   set_omega_one(p);
   if (par->varh && !periodic) {
-    density_iterate_fused(par, p, par->nh_iter);
+    density_blocks(par, par->hfac, p, par->nh_iter, 1, finish);
     return 0;
   }
   /* With periodic ghosts, each sweep needs the ghosts chosen anew for the
@@ -219,7 +318,7 @@ int density_compute(const struct params *par, int periodic,
       density_update_h(par, p);
     if (periodic && ghosts_update(p, par->xmin, par->xmax) != 0)
       return -1;
-    density_sum(p);
+    density_blocks(par, 0.0, p, 1, 0, k == iterations - 1 ? finish : NULL);
   }
   return 0;
 }

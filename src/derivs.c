@@ -10,6 +10,18 @@
 
 #include <math.h>
 
+/* What the pair loop needs of particles [start, end) once their rho and h
+ * are known: P and cs, the spec's constant alpha (eqs. 8-9) unless a
+ * switch evolves it, and the factors 1/h, 1/rho, P/(Omega rho^2). */
+static void after_density(const struct params *par, struct particles *p,
+                          int start, int end) {
+  eos_compute_range(par, p, start, end);
+  if (par->avswitch == AVSWITCH_NONE)
+    for (int i = start; i < end; i++)
+      p->alpha[i] = par->alpha;
+  force_prepare(p, start, end);
+}
+
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p) {
   p->kernel = par->kernel;
@@ -17,14 +29,10 @@ int derivs(const struct params *par, const struct problem *prob,
   if (prob->periodic)
     ghosts_wrap(p, par->xmin, par->xmax);
   particles_sort(p);
-  if (density_compute(par, prob->periodic, p) != 0) /* (1), (7) */
+  if (density_compute(par, prob->periodic, p, after_density) != 0) /* (1), (7) */
     return -1;
-  eos_compute(par, p);
-  if (par->avswitch == AVSWITCH_NONE)
-    for (int i = 0; i < p->n; i++)
-      p->alpha[i] = par->alpha; /* the spec's constant alpha */
   if (prob->periodic)
-    ghosts_refresh(p); /* the ghosts need rho, P, cs, h of their originals */
+    ghosts_refresh(p); /* the ghosts copy all of that from their originals */
   neighbours_prepare(p);
   force_compute(par, p); /* (2), (8)-(10) */
   return 0;

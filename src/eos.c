@@ -16,11 +16,17 @@ double eos_sound_speed(const struct params *p, double rho, double u) {
   return p->cs;
 }
 
-void eos_compute(const struct params *p, struct particles *part) {
-  const int n = part->n;
-#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+void eos_compute_range(const struct params *p, struct particles *part,
+                       int start, int end) {
+  for (int i = start; i < end; i++) {
     part->P[i] = eos_pressure(p, part->rho[i], part->u[i]);
     part->cs[i] = eos_sound_speed(p, part->rho[i], part->u[i]);
   }
+}
+
+void eos_compute(const struct params *p, struct particles *part) {
+  const int n = part->n;
+#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
+  for (int i = 0; i < n; i++)
+    eos_compute_range(p, part, i, i + 1);
 }

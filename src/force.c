@@ -3,14 +3,12 @@
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
+#include "sph/stencil.h"
 
 #include <math.h>
 
-/* Per-particle factors, for real particles and ghosts alike. */
-static void prepare_factors(struct particles *p) {
-  const int end = p->n + p->nghost;
-#pragma omp parallel for schedule(static) if (end >= PARALLEL_MIN_PARTICLES)
-  for (int j = 0; j < end; j++) {
+void force_prepare(struct particles *p, int start, int end) {
+  for (int j = start; j < end; j++) {
     p->hinv[j] = 1.0 / p->h[j];
     p->rhoinv[j] = 1.0 / p->rho[j];
     /* P / (Omega rho^2): Omega = 1 exactly in the spec's scheme */
@@ -18,79 +16,154 @@ static void prepare_factors(struct particles *p) {
   }
 }
 
-struct force_sums {
-  double a;    /* eq. (2) */
-  double dudt; /* eq. (10) */
-  double vsig; /* largest signal speed of eq. (9) over approaching pairs */
-  double divv; /* sum_b m_b v_ab . grad_a W_ab(h_a) */
-};
-
-/* The neighbours [lo, hi) of particle i: eqs. (2), (8), (9) and (10) for
- * each pair, sharing r, r_hat, dW(h_i), dW(h_j) and v_ab . r_hat between
- * the sums. Branch-free, so that the compiler vectorises it; the self pair
- * (r = 0, dW = 0, v_ab = 0) adds exactly zero. */
 typedef double (*kernel_slope)(double q);
 
-KERNEL_INLINE void add_pairs_kernel(kernel_slope df, double norm,
-                                    const struct params *par,
-                                    const struct particles *restrict p, int i,
-                                    int lo, int hi, struct force_sums *s) {
-  const double *restrict x = p->x, *restrict v = p->v, *restrict m = p->m;
-  const double *restrict hinv = p->hinv, *restrict cs = p->cs;
-  const double *restrict Prho2 = p->Prho2, *restrict rhoinv = p->rhoinv;
-  const double *restrict alpha = p->alpha;
-  const double beta = par->beta;
-  /* The timestep's signal speed does not drop with the viscosity: it
-   * keeps at least alpha = 1, beta = 2, so an inviscid run still sees
-   * particles approaching each other. */
-  const double alpha_dt = alpha[i] > 1.0 ? alpha[i] : 1.0;
-  const double beta_dt = beta > 2.0 ? beta : 2.0;
-  const double xi = x[i], vi = v[i], hinv_i = hinv[i], cs_i = cs[i];
-  const double Prho2_i = Prho2[i], rhoinv_i = rhoinv[i];
-  const double alpha_i = alpha[i];
-  double a = 0.0, dudt = 0.0, vsig = s->vsig, divv = 0.0;
-#pragma omp simd reduction(+ : a, dudt, divv) reduction(max : vsig)
-  for (int j = lo; j < hi; j++) {
-    const double dx = xi - x[j];
-    const double r = fabs(dx);
-    const double rhat = copysign(1.0, dx);
-    const double dwi = norm * hinv_i * hinv_i * df(r * hinv_i);
-    const double dwj = norm * hinv[j] * hinv[j] * df(r * hinv[j]);
-    const double vdotr = (vi - v[j]) * rhat; /* v_ab . r_hat */
-    const double mu = vdotr < 0.0 ? vdotr : 0.0; /* approaching only (8) */
-    const double vsig_i = alpha_i * cs_i - beta * mu; /* (9) */
-    const double vsig_j = alpha[j] * cs[j] - beta * mu;
-    /* (P + q)/rho^2 with q = -rho vsig mu / 2, eq. (8) */
-    const double term_i = Prho2_i - 0.5 * vsig_i * mu * rhoinv_i;
-    const double term_j = Prho2[j] - 0.5 * vsig_j * mu * rhoinv[j];
-    a -= m[j] * (term_i * dwi + term_j * dwj) * rhat; /* (2) */
-    dudt += m[j] * term_i * vdotr * dwi;              /* (10) */
-    divv += m[j] * vdotr * dwi;
-    const double vsig_pair = mu < 0.0 ? alpha_dt * cs_i - beta_dt * mu : 0.0;
-    vsig = vsig_pair > vsig ? vsig_pair : vsig;
-  }
-  s->a += a;
-  s->dudt += dudt;
-  s->vsig = vsig;
-  s->divv += divv;
+/* What the pair loop reads that is the same for every pair. */
+struct force_constants {
+  double norm;    /* the kernel's sigma */
+  double support; /* its support in units of h */
+  double beta;    /* viscosity beta, eq. (9) */
+  double beta_dt; /* beta' = max(beta, 2) of the timestep's signal speed */
+};
+
+/* The particle arrays the pair loop reads. */
+struct force_arrays {
+  const double *x, *v, *m, *hinv, *cs, *Prho2, *rhoinv, *alpha;
+};
+
+static struct force_arrays force_arrays_of(const struct particles *p) {
+  const struct force_arrays f = {p->x,     p->v,     p->m,     p->hinv,
+                                 p->cs,    p->Prho2, p->rhoinv, p->alpha};
+  return f;
 }
 
-/* The pair loop of the kernel in use (each gets its own vectorised loop). */
-static void add_pairs(const struct params *par, const struct particles *p,
-                      int i, int lo, int hi, struct force_sums *s) {
-  const double norm = kernel_info(p->kernel)->norm;
+/* One pair's share of particle i's sums. */
+struct pair_terms {
+  double a;    /* eq. (2) */
+  double dudt; /* eq. (10) */
+  double divv; /* m_b v_ab . grad_a W_ab(h_a) */
+  double vsig; /* signal speed of eq. (9) if approaching and interacting */
+};
+
+/* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
+ * dW(h_i), dW(h_j) and v_ab . r_hat. Branch-free, so that the loops that
+ * inline it vectorise. The timestep's signal speed does not drop with the
+ * viscosity: it keeps at least alpha = 1, beta = 2, so that an inviscid
+ * run still sees particles approaching each other. */
+KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
+                                           const struct force_constants *c,
+                                           struct force_arrays f, int i,
+                                           int j) {
+  const double *restrict x = f.x, *restrict v = f.v, *restrict m = f.m;
+  const double *restrict hinv = f.hinv, *restrict cs = f.cs;
+  const double *restrict Prho2 = f.Prho2, *restrict rhoinv = f.rhoinv;
+  const double *restrict alpha = f.alpha;
+  const double dx = x[i] - x[j];
+  const double r = fabs(dx);
+  const double rhat = copysign(1.0, dx);
+  const double qi = r * hinv[i], qj = r * hinv[j];
+  const double dwi = c->norm * hinv[i] * hinv[i] * df(qi);
+  const double dwj = c->norm * hinv[j] * hinv[j] * df(qj);
+  const double vdotr = (v[i] - v[j]) * rhat;      /* v_ab . r_hat */
+  const double mu = vdotr < 0.0 ? vdotr : 0.0;    /* approaching only (8) */
+  const double vsig_i = alpha[i] * cs[i] - c->beta * mu; /* (9) */
+  const double vsig_j = alpha[j] * cs[j] - c->beta * mu;
+  /* (P + q) / (Omega rho^2) with q = -rho vsig mu / 2, eq. (8) */
+  const double term_i = Prho2[i] - 0.5 * vsig_i * mu * rhoinv[i];
+  const double term_j = Prho2[j] - 0.5 * vsig_j * mu * rhoinv[j];
+  const double alpha_dt = alpha[i] > 1.0 ? alpha[i] : 1.0;
+  const double qmin = qi < qj ? qi : qj; /* < support: the pair interacts */
+  const double vsig_pair = mu < 0.0 ? alpha_dt * cs[i] - c->beta_dt * mu : 0.0;
+  struct pair_terms t;
+  t.a = -m[j] * (term_i * dwi + term_j * dwj) * rhat; /* (2) */
+  t.dudt = m[j] * term_i * vdotr * dwi;               /* (10) */
+  t.divv = m[j] * vdotr * dwi;
+  t.vsig = qmin < c->support ? vsig_pair : 0.0;
+  return t;
+}
+
+/* One block's sums, per particle. */
+struct force_block {
+  int start, end;
+  double a[STENCIL_BLOCK];
+  double dudt[STENCIL_BLOCK];
+  double divv[STENCIL_BLOCK];
+  double vsig[STENCIL_BLOCK];
+};
+
+/* The real pairs (i, i + k), k = -K..K: for each offset one vectorised loop
+ * over the block. The self pair (r = 0, dW = 0, v_ab = 0) would add
+ * exactly zero and is left out. */
+KERNEL_INLINE void force_offsets(kernel_slope df,
+                                 const struct force_constants *c,
+                                 const struct particles *p, int K,
+                                 struct force_block *blk) {
+  const struct force_arrays f = force_arrays_of(p);
+  double *restrict a = blk->a, *restrict dudt = blk->dudt;
+  double *restrict divv = blk->divv, *restrict vsig = blk->vsig;
+  const int s = blk->start, e = blk->end, n = p->n;
+  for (int k = -K; k <= K; k++) {
+    if (k == 0)
+      continue;
+    const int from = s > -k ? s : -k, to = e < n - k ? e : n - k;
+#pragma omp simd
+    for (int i = from; i < to; i++) {
+      const struct pair_terms t = force_pair(df, c, f, i, i + k);
+      a[i - s] += t.a;
+      dudt[i - s] += t.dudt;
+      divv[i - s] += t.divv;
+      vsig[i - s] = t.vsig > vsig[i - s] ? t.vsig : vsig[i - s];
+    }
+  }
+}
+
+/* The ghost pairs of every particle of the block (periodic problems). */
+KERNEL_INLINE void force_ghosts(kernel_slope df,
+                                const struct force_constants *c,
+                                const struct particles *restrict p,
+                                struct force_block *blk) {
+  const struct force_arrays f = force_arrays_of(p);
+  struct neighbour_window w = neighbours_start(p, blk->start);
+  for (int i = blk->start; i < blk->end; i++) {
+    const int b = i - blk->start;
+    neighbours_pair_ghosts(p, i, &w);
+    for (int j = w.glo; j < w.ghi; j++) {
+      const struct pair_terms t = force_pair(df, c, f, i, j);
+      blk->a[b] += t.a;
+      blk->dudt[b] += t.dudt;
+      blk->divv[b] += t.divv;
+      blk->vsig[b] = t.vsig > blk->vsig[b] ? t.vsig : blk->vsig[b];
+    }
+  }
+}
+
+KERNEL_INLINE void force_of_kernel(kernel_slope df,
+                                   const struct force_constants *c,
+                                   const struct particles *p, int K,
+                                   struct force_block *blk) {
+  force_offsets(df, c, p, K, blk);
+  if (p->nghost > 0)
+    force_ghosts(df, c, p, blk);
+}
+
+/* The block's pair sums with the kernel in use (each kernel gets its own
+ * vectorised loops). */
+static void force_of(const struct params *par, const struct particles *p,
+                     int K, struct force_block *blk) {
+  const struct force_constants c = {kernel_info(p->kernel)->norm, p->support,
+                                    par->beta, par->beta > 2.0 ? par->beta : 2.0};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    add_pairs_kernel(kernel_quintic_df, norm, par, p, i, lo, hi, s);
+    force_of_kernel(kernel_quintic_df, &c, p, K, blk);
     break;
   case KERNEL_WENDLAND_C2:
-    add_pairs_kernel(kernel_wc2_df, norm, par, p, i, lo, hi, s);
+    force_of_kernel(kernel_wc2_df, &c, p, K, blk);
     break;
   case KERNEL_WENDLAND_C4:
-    add_pairs_kernel(kernel_wc4_df, norm, par, p, i, lo, hi, s);
+    force_of_kernel(kernel_wc4_df, &c, p, K, blk);
     break;
   default:
-    add_pairs_kernel(kernel_cubic_df, norm, par, p, i, lo, hi, s);
+    force_of_kernel(kernel_cubic_df, &c, p, K, blk);
   }
 }
 
@@ -98,23 +171,60 @@ static void add_pairs(const struct params *par, const struct particles *p,
  *   du_a/dt += sum_b m_b alphau v_u (u_a - u_b) / rho_ab  Fbar_ab,
  * with v_u = sqrt(|P_a - P_b| / rho_ab), rho_ab = (rho_a + rho_b)/2 and
  * Fbar_ab = (dW_ab(h_a) + dW_ab(h_b))/2 <= 0: heat flows down the gradient
- * of u, and pair by pair, so energy is conserved. */
-static double conduction(const struct params *par,
-                         const struct particles *restrict p, int i, int lo,
-                         int hi) {
-  const double *restrict x = p->x, *restrict m = p->m, *restrict u = p->u;
-  const double *restrict P = p->P, *restrict rho = p->rho;
-  const double *restrict hinv = p->hinv;
-  double dudt = 0.0;
-  for (int j = lo; j < hi; j++) {
-    const double r = fabs(x[i] - x[j]);
-    const double rho_ab = 0.5 * (rho[i] + rho[j]);
-    const double v_u = sqrt(fabs(P[i] - P[j]) / rho_ab);
-    const double fbar = 0.5 * (kernel_w_dw(p->kernel, r, hinv[i]).dw +
-                               kernel_w_dw(p->kernel, r, hinv[j]).dw);
-    dudt += m[j] * par->alphau * v_u * (u[i] - u[j]) / rho_ab * fbar;
+ * of u, and pair by pair, so energy is conserved. Zero beyond both
+ * supports, like the pair terms above. */
+static double conduction_pair(const struct params *par,
+                              const struct particles *restrict p, int i,
+                              int j) {
+  const double r = fabs(p->x[i] - p->x[j]);
+  const double rho_ab = 0.5 * (p->rho[i] + p->rho[j]);
+  const double v_u = sqrt(fabs(p->P[i] - p->P[j]) / rho_ab);
+  const double fbar = 0.5 * (kernel_w_dw(p->kernel, r, p->hinv[i]).dw +
+                             kernel_w_dw(p->kernel, r, p->hinv[j]).dw);
+  return p->m[j] * par->alphau * v_u * (p->u[i] - p->u[j]) / rho_ab * fbar;
+}
+
+static void conduction_block(const struct params *par,
+                             const struct particles *p, int K,
+                             struct force_block *blk) {
+  const int s = blk->start, e = blk->end, n = p->n;
+  for (int k = -K; k <= K; k++) {
+    const int from = s > -k ? s : -k, to = e < n - k ? e : n - k;
+    for (int i = from; i < to; i++)
+      if (k != 0)
+        blk->dudt[i - s] += conduction_pair(par, p, i, i + k);
   }
-  return dudt;
+  if (p->nghost == 0)
+    return;
+  struct neighbour_window w = neighbours_start(p, s);
+  for (int i = s; i < e; i++) {
+    neighbours_pair_ghosts(p, i, &w);
+    for (int j = w.glo; j < w.ghi; j++)
+      blk->dudt[i - s] += conduction_pair(par, p, i, j);
+  }
+}
+
+/* Block b: its sums, then a, du/dt, v_sig and div v of its particles. */
+static void force_block_compute(const struct params *par, struct particles *p,
+                                int b) {
+  struct force_block blk;
+  blk.start = b * STENCIL_BLOCK;
+  blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
+  const int len = blk.end - blk.start;
+  for (int k = 0; k < len; k++) {
+    blk.a[k] = blk.dudt[k] = blk.divv[k] = 0.0;
+    blk.vsig[k] = p->cs[blk.start + k];
+  }
+  force_of(par, p, p->pair_width[b], &blk);
+  if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
+    conduction_block(par, p, p->pair_width[b], &blk);
+  for (int k = 0; k < len; k++) {
+    const int i = blk.start + k, gas = p->type[i] == PARTICLE_GAS;
+    p->a[i] = gas ? blk.a[k] : 0.0;
+    p->dudt[i] = gas ? blk.dudt[k] : 0.0;
+    p->vsig[i] = blk.vsig[k];
+    p->divv[i] = -blk.divv[k] * p->rhoinv[i];
+  }
 }
 
 /* Morris & Monaghan (1997), eq. 7 with their source term:
@@ -134,29 +244,10 @@ static void switch_rates(const struct params *par, struct particles *p) {
 }
 
 void force_compute(const struct params *par, struct particles *p) {
-  const int n = p->n;
-  prepare_factors(p);
-#pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
-  {
-    struct neighbour_window w = {-1, -1, -1, -1};
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; i++) {
-      if (w.lo < 0)
-        w = neighbours_start(p, i);
-      neighbours_pair(p, i, &w);
-      struct force_sums s = {0.0, 0.0, p->cs[i], 0.0};
-      add_pairs(par, p, i, w.lo, w.hi, &s);
-      add_pairs(par, p, i, w.glo, w.ghi, &s);
-      if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
-        s.dudt += conduction(par, p, i, w.lo, w.hi) +
-                  conduction(par, p, i, w.glo, w.ghi);
-      const int gas = p->type[i] == PARTICLE_GAS;
-      p->a[i] = gas ? s.a : 0.0;
-      p->dudt[i] = gas ? s.dudt : 0.0;
-      p->vsig[i] = s.vsig;
-      p->divv[i] = -s.divv / p->rho[i];
-    }
-  }
+  const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++)
+    force_block_compute(par, p, b);
   if (par->avswitch == AVSWITCH_MM97)
     switch_rates(par, p);
 }

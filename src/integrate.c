@@ -55,6 +55,12 @@ static void switch_cd10(const struct params *par, struct particles *p,
   }
 }
 
+static void swap_arrays(double **a, double **b) {
+  double *const t = *a;
+  *a = *b;
+  *b = t;
+}
+
 int integrate_step(const struct params *par, const struct problem *prob,
                    struct particles *p, double dt) {
   const int n = p->n;
@@ -68,11 +74,14 @@ int integrate_step(const struct params *par, const struct problem *prob,
       p->u[i] += dt * p->dudt[i];
     if (evolve_alpha)
       p->alpha[i] += dt * p->dalpha[i];
-    p->a0[i] = p->a[i];
-    p->dudt0[i] = p->dudt[i];
-    p->dalpha0[i] = p->dalpha[i];
-    p->divv0[i] = p->divv[i];
   }
+  /* The rates of this step become a0, dudt0, ...: the arrays trade
+   * places instead of being copied, and derivs fills the others anew. */
+  swap_arrays(&p->a, &p->a0);
+  swap_arrays(&p->dudt, &p->dudt0);
+  swap_arrays(&p->divv, &p->divv0);
+  if (evolve_alpha)
+    swap_arrays(&p->dalpha, &p->dalpha0);
   if (derivs(par, prob, p) != 0) /* (5); it may reorder the particles */
     return -1;
 #pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)

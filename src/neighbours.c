@@ -58,6 +58,5 @@ static void prepare_block(struct particles *p, int start, int end) {
 }
 
 void neighbours_prepare(struct particles *p) {
-  prepare_block(p, 0, p->n);
   prepare_block(p, p->n, p->n + p->nghost);
 }

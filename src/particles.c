@@ -1,5 +1,7 @@
 #include "sph/particles.h"
 
+#include "sph/stencil.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -45,6 +47,9 @@ int particles_alloc(struct particles *p, int capacity) {
           NULL;
   for (int k = 0; k < NINT; k++)
     ok &= (*int_field(p, k) = calloc((size_t)capacity, sizeof(int))) != NULL;
+  const size_t nblocks = (size_t)stencil_blocks(capacity) + 1;
+  ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
+  ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
   if (!ok) {
     particles_free(p);
     return -1;
@@ -61,6 +66,9 @@ void particles_free(struct particles *p) {
     free(*int_field(p, k));
     *int_field(p, k) = NULL;
   }
+  free(p->gather_width);
+  free(p->pair_width);
+  p->gather_width = p->pair_width = NULL;
 }
 
 void particles_copy(struct particles *p, int dst, int src) {

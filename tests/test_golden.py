@@ -5,7 +5,17 @@ digests, update them in the same commit and say why.
 
 History: the Sod digest changed once, when snapshots began to store P and
 cs recomputed from the final u of the step (before, the P of the predicted
-u*); x, v, h, rho, u, a and du/dt were checked to be bitwise unchanged."""
+u*); x, v, h, rho, u, a and du/dt were checked to be bitwise unchanged.
+Both changed when the pair loops became fixed index offsets per block
+(stencil.h, the performance issue): each particle's sums now run in order
+of increasing j (before: interleaved over vector lanes), and the
+timestep's signal speed takes the approaching pairs within the kernel's
+support only (before: every approaching pair of the search window, a
+superset). Against the build before, Sod at t = 0.05 differs by <= 1.4e-6
+(relative) in x, v, rho, u, P (the dt sequence differs by < 1 %), the same
+number of steps. As the sums no longer reduce across vector lanes, these
+digests hold for any vector width (checked: -O2 with SSE2 and with
+-march=native, AVX-512)."""
 import hashlib
 import os
 import subprocess
@@ -22,9 +32,9 @@ FIELDS = ("x", "v", "h", "rho", "u", "P", "a", "dudt")
 
 GOLDEN = {
     ("sod.in", "tmax=0.05"):
-        "46deb0ff1b8b2016336a6500bb40a02b90908e90bbe6830323fca27280e0291f",
+        "56e41799036a2c41e0190e444153fdaf9a5ac257cc6b401c51e65f461a3d58ae",
     ("wave_visc.in", "tmax=0.5"):
-        "31d14fbf46a51dffe02d3ca7f306c5142a2ca9d792752c10b9e9f219f5f4b09d",
+        "a51c7579ddd2a4419b179cdd00dabc2628e3ccaccb6402be63d7e4d954ac4689",
 }
 
 

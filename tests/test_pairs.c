@@ -103,6 +103,7 @@ static void compare(struct check_tally *t, const char *label,
     exit(2);
   density_sum(p);
   eos_compute(par, p);
+  force_prepare(p, 0, p->n);
   if (periodic)
     ghosts_refresh(p);
   neighbours_prepare(p);
@@ -146,6 +147,19 @@ int main(void) {
   scramble(&par, &p, 987);
   p.nghost = 0;
   compare(&t, "open, random", &par, &p, 0, 1, 1e-13);
+  particles_free(&p);
+
+  /* h 20x larger for 16 particles at the end of the first stencil block
+   * (256 particles): the pair loop of the next block must reach them
+   * through h_j. */
+  SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
+            "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
+            "xmax=0.5");
+  scramble(&par, &p, 31337);
+  for (int i = 240; i < 256; i++)
+    p.h[i] *= 20.0;
+  p.nghost = 0;
+  compare(&t, "open, random, wide h across blocks", &par, &p, 0, 1, 1e-13);
   particles_free(&p);
 
   /* Large enough for the threaded paths (chunked reach scans, parallel

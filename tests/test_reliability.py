@@ -29,10 +29,14 @@ def datasets(path):
 
 def test_numerical_failure_stops_with_a_crash_file(tmp_path):
     """Forced: an inviscid shock with a pressure ratio of 1e5 at the largest
-    Courant factor blows up within ~600 steps; the run must stop at once
-    and say which particle, step, time and quantity."""
+    Courant factor, with the Wendland C2 kernel, blows up (u = NaN) within
+    ~230 steps; the run must stop at once and say which particle, step,
+    time and quantity. (With the cubic kernel the same run ends instead
+    with two particles on top of each other whose h shrinks towards 0:
+    the stalled-timestep case below.)"""
     out = tmp_path / "fail"
-    result = run([SOD, "pl=1e4", "alpha=0", "beta=0", "ccour=1", f"outdir={out}"])
+    result = run([SOD, "pl=1e4", "alpha=0", "beta=0", "ccour=1", "kernel=wendlandc2",
+                  f"outdir={out}"])
     assert result.returncode != 0
     err = result.stderr
     assert "numerical failure at step" in err and "particle id" in err

@@ -13,11 +13,18 @@ void density_sum(struct particles *p);
 /* h_a = hfac (m_a / rho_a)^(1/ndim)   (7), ndim = 1, for real particles. */
 void density_update_h(const struct params *par, struct particles *p);
 
+/* Work on the real particles [start, end) once their h and rho are final
+ * (derivs: the EOS and the pair loop's factors), done block by block while
+ * the block is in cache. */
+typedef void (*density_finish_fn)(const struct params *par,
+                                  struct particles *p, int start, int end);
+
 /* The density step of derivs: (1) with fixed h, or with varh the
  * iteration "h from (7), then rho from (1)" done nh_iter times, starting
  * from the density of the previous call (or of the setup). Periodic
- * ghosts are chosen again before every sum. Returns 0 or -1 (ghosts). */
+ * ghosts are chosen again before every sum. Then finish on every real
+ * particle. Returns 0 or -1 (ghosts). */
 int density_compute(const struct params *par, int periodic,
-                    struct particles *p);
+                    struct particles *p, density_finish_fn finish);
 
 #endif

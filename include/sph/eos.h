@@ -16,4 +16,8 @@ double eos_sound_speed(const struct params *p, double rho, double u);
 /* P and cs for the real particles [0, n). */
 void eos_compute(const struct params *p, struct particles *part);
 
+/* P and cs for particles [start, end), on the calling thread. */
+void eos_compute_range(const struct params *p, struct particles *part,
+                       int start, int end);
+
 #endif

@@ -6,9 +6,14 @@
 #include "sph/params.h"
 #include "sph/particles.h"
 
-/* Fills a, dudt and vsig of the real particles (zero a and du/dt on
- * boundary particles, step 14). Needs rho, P, cs of real particles and
- * ghosts, and neighbours_prepare() done. */
+/* The pair loop's factors 1/h, 1/rho and P / (Omega rho^2) of particles
+ * [start, end), from their h, rho, P and omega (on the calling thread). */
+void force_prepare(struct particles *p, int start, int end);
+
+/* Fills a, dudt, vsig and divv of the real particles (zero a and du/dt on
+ * boundary particles, step 14). Needs rho, P, cs, alpha and the factors
+ * of force_prepare for real particles and ghosts, the pair widths of the
+ * density step, and neighbours_prepare() done. */
 void force_compute(const struct params *par, struct particles *p);
 
 #endif

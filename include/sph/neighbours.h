@@ -4,7 +4,7 @@
  * by a sweep that starts from the previous particle's window.
  *
  * For pair interactions (eq. 2), j may see i through h_i or h_j. The reach
- * arrays make that window exact: per block,
+ * arrays of the ghost block make the ghost window exact:
  *   reach_lo[i] = min_{k >= i} (x_k - 2 h_k)  (non-decreasing),
  *   reach_hi[i] = max_{k <= i} (x_k + 2 h_k)  (non-decreasing),
  * so every j outside the window has |x_i - x_j| >= 2 max(h_i, h_j). */
@@ -19,7 +19,7 @@ struct neighbour_window {
   int glo, ghi; /* ghost block: j in [glo, ghi) */
 };
 
-/* Fills reach_lo and reach_hi for both blocks from the current x and h. */
+/* Fills reach_lo and reach_hi of the ghosts from their x and h. */
 void neighbours_prepare(struct particles *p);
 
 /* First j in [lo, hi) with a[j] > value (a non-decreasing), walking from
@@ -68,23 +68,21 @@ static inline void neighbours_gather(const struct particles *p, int i,
   neighbours_gather_h(p, i, p->h[i], w);
 }
 
-/* One block's part of the pair window of real particle i. */
-static inline void neighbours_pair_block(const struct particles *p, int i,
-                                         int start, int end, int *lo,
-                                         int *hi) {
+/* The ghosts [glo, ghi) that may pair with real particle i: every ghost g
+ * with |x_i - x_g| < 2 max(h_i, h_g), found from x_i -/+ 2 h_i and the
+ * ghosts' reach arrays. (The real neighbours are fixed index offsets,
+ * stencil.h.) */
+static inline void neighbours_pair_ghosts(const struct particles *p, int i,
+                                          struct neighbour_window *w) {
   const double *x = p->x, *rlo = p->reach_lo, *rhi = p->reach_hi;
-  *lo = neighbours_min(neighbours_first_above(x, start, end, rlo[i], *lo),
-                       neighbours_first_above(rhi, start, end, x[i], *lo));
-  *hi = neighbours_max(neighbours_first_at_least(x, start, end, rhi[i], *hi),
-                       neighbours_first_at_least(rlo, start, end, x[i], *hi));
-}
-
-/* Window of every j with |x_i - x_j| < 2 max(h_i, h_j) (eqs. 2, 10). */
-static inline void neighbours_pair(const struct particles *p, int i,
-                                   struct neighbour_window *w) {
-  neighbours_pair_block(p, i, 0, p->n, &w->lo, &w->hi);
-  if (p->nghost > 0)
-    neighbours_pair_block(p, i, p->n, p->n + p->nghost, &w->glo, &w->ghi);
+  const double reach = p->support * p->h[i];
+  const int start = p->n, end = p->n + p->nghost;
+  w->glo = neighbours_min(
+      neighbours_first_above(x, start, end, x[i] - reach, w->glo),
+      neighbours_first_above(rhi, start, end, x[i], w->glo));
+  w->ghi = neighbours_max(
+      neighbours_first_at_least(x, start, end, x[i] + reach, w->ghi),
+      neighbours_first_at_least(rlo, start, end, x[i], w->ghi));
 }
 
 /* A window to start a sweep at particle i. */

@@ -42,6 +42,12 @@ struct particles {
   int *type; /* enum particle_type */
   int *id;   /* index at set-up; never changes */
   int *ghost_of; /* for a ghost: the real particle it copies */
+
+  /* Per block of STENCIL_BLOCK real particles (stencil.h), not per
+   * particle: the index half-width of each block's density gather (kept
+   * from step to step as the next guess) and of its pair loop. */
+  int *gather_width;
+  int *pair_width;
 };
 
 /* Allocates every array for capacity particles, zeroed. Returns 0 or -1. */
