@@ -15,9 +15,16 @@ GSL_CFLAGS = $(shell gsl-config --cflags)
 GSL_LIBS = $(shell gsl-config --libs)
 GIT_REV := $(shell git describe --always --dirty --abbrev=12 2>/dev/null || echo unknown)
 
-# -fno-trapping-math lets the branch-free kernel selects be vectorised (no
-# reassociation: results stay as the C says, FP traps are never enabled).
-ALL_CFLAGS = -std=c99 $(CFLAGS) $(WARN) $(OPENMP) -fno-trapping-math -D_POSIX_C_SOURCE=200809L \
+# -fno-trapping-math lets the branch-free kernel selects be vectorised, and
+# -fno-math-errno lets sqrt be one instruction (no errno for sqrt(-1): the
+# NaN is still there for the health check). No reassociation: results stay
+# as the C says, FP traps are never enabled.
+# ARCH: the vector instructions of the machine that builds (AVX2, AVX-512);
+# `make ARCH=` builds for any x86-64. The pair loops vectorise across
+# particles and -std=c99 keeps gcc from fusing multiply-adds, so results
+# are bitwise the same either way.
+ARCH ?= -march=native
+ALL_CFLAGS = -std=c99 $(CFLAGS) $(ARCH) $(WARN) $(OPENMP) -fno-trapping-math -fno-math-errno -D_POSIX_C_SOURCE=200809L \
              -Iinclude $(HDF5_CFLAGS) $(GSL_CFLAGS) $(EXTRA_CFLAGS)
 LDLIBS = $(HDF5_LIBS) $(GSL_LIBS) -lm
 
@@ -99,7 +106,7 @@ test-py: $(BIN)/sph1d $(DEPS_STAMP)
 test: test-c test-py
 
 clean:
-	rm -rf $(BUILD) $(BIN) build-asan bin-asan
+	rm -rf $(BUILD) $(BIN) build-asan bin-asan build-valgrind bin-valgrind
 
 # ---- runs: each ends by writing OUTDIR/run.json, the target of its rule ----
 SPH = $(BIN)/sph1d
@@ -282,8 +289,10 @@ fuzz: | $(HARDEN_STAMP)
 	bash scripts/fuzz.sh $(FUZZ_SECONDS)
 asan: | $(DEPS_STAMP)
 	+bash scripts/asan.sh
-valgrind: $(BIN)/sph1d | $(HARDEN_STAMP)
-	SPH1D_BIN=$(BIN)/sph1d bash scripts/valgrind.sh
+# valgrind 3.19 does not decode AVX-512: its binary is built with ARCH=.
+valgrind: | $(HARDEN_STAMP)
+	$(MAKE) BUILD=build-valgrind BIN=bin-valgrind ARCH= bin-valgrind/sph1d
+	SPH1D_BIN=bin-valgrind/sph1d bash scripts/valgrind.sh
 
 # ---- performance (never timed in the tests) ----
 .PHONY: bench

@@ -31,7 +31,7 @@ struct density_block {
   int glo, ghi;                 /* ghost window of the last edge particle */
   double h[STENCIL_BLOCK];      /* trial h of each particle */
   double hinv[STENCIL_BLOCK];   /* 1 / h */
-  double reach[STENCIL_BLOCK];  /* support h: the gather's reach */
+  double room[STENCIL_BLOCK];   /* stencil_room for width */
   double rho[STENCIL_BLOCK];    /* the sum (1) for that h */
 };
 
@@ -64,10 +64,11 @@ KERNEL_INLINE void density_ghosts(kernel_shape f, double norm,
   const int n = p->n, end = p->n + p->nghost;
   for (int i = blk->start; i < blk->end; i++) {
     const int b = i - blk->start;
-    if (x[i] - blk->reach[b] >= x[0] && x[i] + blk->reach[b] <= x[n - 1])
+    const double reach = p->support * blk->h[b];
+    if (x[i] - reach >= x[0] && x[i] + reach <= x[n - 1])
       continue;
-    blk->glo = neighbours_first_above(x, n, end, x[i] - blk->reach[b], blk->glo);
-    blk->ghi = neighbours_first_at_least(x, n, end, x[i] + blk->reach[b], blk->ghi);
+    blk->glo = neighbours_first_above(x, n, end, x[i] - reach, blk->glo);
+    blk->ghi = neighbours_first_at_least(x, n, end, x[i] + reach, blk->ghi);
     blk->rho[b] += density_window(f, norm, x, p->m, x[i], blk->hinv[b],
                                   blk->glo, blk->ghi);
   }
@@ -100,17 +101,24 @@ static void density_of(const struct particles *p, struct density_block *blk) {
   }
 }
 
-/* Sets the block's trial h (hinv, reach), and a stencil width that
- * covers it. */
+/* Sets the block's width (and room) to w. */
+static void density_set_width(const struct particles *p,
+                              struct density_block *blk, int w) {
+  blk->width = w;
+  stencil_room(p->x, p->n, blk->start, blk->end, w, blk->room);
+}
+
+/* Takes the block's trial h (hinv), widening the stencil if it does not
+ * cover it. */
 static void density_set_h(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
-  for (int b = 0; b < len; b++) {
+#pragma omp simd
+  for (int b = 0; b < len; b++)
     blk->hinv[b] = 1.0 / blk->h[b];
-    blk->reach[b] = p->support * blk->h[b];
-  }
-  if (!stencil_covers(p->x, p->n, blk->start, blk->end, blk->reach, blk->width))
-    blk->width = stencil_half_width(p->x, p->n, blk->start, blk->end,
-                                    blk->reach, blk->width);
+  if (!stencil_room_covers(blk->room, blk->hinv, len, p->support))
+    density_set_width(p, blk,
+                      stencil_half_width(p->x, p->n, blk->start, blk->end,
+                                         blk->hinv, p->support, blk->width));
 }
 
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
@@ -123,8 +131,8 @@ static void density_block_compute(const struct params *par, double hfac,
   struct density_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
-  blk.width = p->gather_width[b];
   blk.glo = blk.ghi = p->n;
+  density_set_width(p, &blk, p->gather_width[b]);
   const int len = blk.end - blk.start;
   const double *m = p->m + blk.start;
   for (int it = 0; it < iterations; it++) {
@@ -140,10 +148,12 @@ static void density_block_compute(const struct params *par, double hfac,
   }
   /* the smallest width for the final h (the pair loop's input and the
    * next call's first guess); blk.width covers it */
-  if (blk.width > 0 &&
-      stencil_covers(p->x, p->n, blk.start, blk.end, blk.reach, blk.width - 1))
-    blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.reach,
-                                   blk.width - 1);
+  if (blk.width > 0) {
+    stencil_room(p->x, p->n, blk.start, blk.end, blk.width - 1, blk.room);
+    if (stencil_room_covers(blk.room, blk.hinv, len, p->support))
+      blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.hinv,
+                                     p->support, blk.width - 1);
+  }
   p->gather_width[b] = blk.width;
   if (finish)
     finish(par, p, blk.start, blk.end);
@@ -181,11 +191,11 @@ static void density_measure_widths(const struct params *par,
   for (int b = 0; b < nblocks; b++) {
     const int start = b * STENCIL_BLOCK;
     const int end = start + STENCIL_BLOCK < p->n ? start + STENCIL_BLOCK : p->n;
-    double reach[STENCIL_BLOCK];
+    double hinv[STENCIL_BLOCK];
     for (int i = start; i < end; i++)
-      reach[i - start] = p->support * p->h[i];
-    p->gather_width[b] =
-        stencil_half_width(p->x, p->n, start, end, reach, p->gather_width[b]);
+      hinv[i - start] = 1.0 / p->h[i];
+    p->gather_width[b] = stencil_half_width(p->x, p->n, start, end, hinv,
+                                            p->support, p->gather_width[b]);
     if (finish)
       finish(par, p, start, end);
   }

@@ -8,6 +8,7 @@
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
 
+#include <float.h>
 #include <math.h>
 
 /* What the pair loop needs of particles [start, end) once their rho and h
@@ -63,16 +64,23 @@ static int must_be_positive(const struct params *par, int k) {
 static int all_healthy(const struct params *par, const struct particles *p) {
   const int n = p->n;
   const double floor_u = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
-  int healthy = 1;
-#pragma omp parallel for schedule(static) reduction(&& : healthy) \
+  const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
+  const double *restrict u = p->u, *restrict P = p->P, *restrict cs = p->cs;
+  const double *restrict a = p->a;
+  double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
+#pragma omp parallel for simd schedule(static) reduction(min : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int i = 0; i < n; i++) {
-    const double sum = p->x[i] + p->h[i] + p->rho[i] + p->u[i] + p->P[i] +
-                       p->cs[i] + p->a[i]; /* NaN or inf if any is */
-    healthy = healthy && isfinite(sum) && p->h[i] > 0.0 && p->rho[i] > 0.0 &&
-              p->cs[i] > 0.0 && p->u[i] > floor_u && p->P[i] > floor_u;
+    /* inf or NaN if any is; a NaN fails every comparison */
+    const double sum = x[i] + h[i] + rho[i] + u[i] + P[i] + cs[i] + a[i];
+    const double low = h[i] < rho[i] ? h[i] : rho[i];
+    const double lowest = low < cs[i] ? low : cs[i];     /* must be > 0 */
+    const double floored = u[i] < P[i] ? u[i] : P[i];   /* must be > floor */
+    const double ok =
+        fabs(sum) <= DBL_MAX && lowest > 0.0 && floored > floor_u ? 1.0 : 0.0;
+    healthy = ok < healthy ? ok : healthy;
   }
-  return healthy;
+  return healthy > 0.0;
 }
 
 struct derivs_failure derivs_check(const struct params *par,

@@ -1,32 +1,21 @@
 #include "sph/eos.h"
 #include "sph/parallel.h"
 
-#include <math.h>
-
-double eos_pressure(const struct params *p, double rho, double u) {
-  if (p->eos == EOS_ADIABATIC)
-    return (p->gamma - 1.0) * rho * u; /* step 17 */
-  return p->cs * p->cs * rho;          /* step 6: isothermal */
-}
-
-double eos_sound_speed(const struct params *p, double rho, double u) {
-  if (p->eos == EOS_ADIABATIC)
-    return sqrt(p->gamma * (p->gamma - 1.0) * u);
-  (void)rho;
-  return p->cs;
-}
-
 void eos_compute_range(const struct params *p, struct particles *part,
                        int start, int end) {
+  const double *restrict rho = part->rho, *restrict u = part->u;
+  double *restrict P = part->P, *restrict cs = part->cs;
+#pragma omp simd
   for (int i = start; i < end; i++) {
-    part->P[i] = eos_pressure(p, part->rho[i], part->u[i]);
-    part->cs[i] = eos_sound_speed(p, part->rho[i], part->u[i]);
+    P[i] = eos_pressure(p, rho[i], u[i]);
+    cs[i] = eos_sound_speed(p, rho[i], u[i]);
   }
 }
 
 void eos_compute(const struct params *p, struct particles *part) {
   const int n = part->n;
+  const int chunk = 4096; /* whole chunks per thread: any thread count */
 #pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++)
-    eos_compute_range(p, part, i, i + 1);
+  for (int start = 0; start < n; start += chunk)
+    eos_compute_range(p, part, start, start + chunk < n ? start + chunk : n);
 }

@@ -8,11 +8,16 @@
 #include <math.h>
 
 void force_prepare(struct particles *p, int start, int end) {
+  const double *restrict h = p->h, *restrict rho = p->rho;
+  const double *restrict P = p->P, *restrict omega = p->omega;
+  double *restrict hinv = p->hinv, *restrict rhoinv = p->rhoinv;
+  double *restrict Prho2 = p->Prho2;
+#pragma omp simd
   for (int j = start; j < end; j++) {
-    p->hinv[j] = 1.0 / p->h[j];
-    p->rhoinv[j] = 1.0 / p->rho[j];
+    hinv[j] = 1.0 / h[j];
+    rhoinv[j] = 1.0 / rho[j];
     /* P / (Omega rho^2): Omega = 1 exactly in the spec's scheme */
-    p->Prho2[j] = p->P[j] * p->rhoinv[j] * p->rhoinv[j] / p->omega[j];
+    Prho2[j] = P[j] * rhoinv[j] * rhoinv[j] / omega[j];
   }
 }
 

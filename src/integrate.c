@@ -8,17 +8,20 @@
 double integrate_timestep(const struct params *par,
                           const struct particles *p) {
   const int n = p->n;
+  const double *restrict h = p->h, *restrict vsig = p->vsig, *restrict a = p->a;
+  const int *restrict type = p->type;
   double dt = HUGE_VAL;
-  /* a minimum is the same in any order: bitwise the same on any threads */
-#pragma omp parallel for schedule(static) reduction(min : dt) \
+  /* a minimum is the same in any order: bitwise the same on any threads
+   * (a NaN candidate is passed over, as fmin would) */
+#pragma omp parallel for simd schedule(static) reduction(min : dt) \
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int i = 0; i < n; i++) {
-    if (p->type[i] != PARTICLE_GAS)
-      continue;
-    const double dt_signal = p->h[i] / p->vsig[i];
-    const double amag = fabs(p->a[i]);
-    const double dt_force = amag > 0.0 ? sqrt(p->h[i] / amag) : HUGE_VAL;
-    dt = fmin(dt, fmin(dt_signal, dt_force));
+    const double dt_signal = h[i] / vsig[i];
+    const double amag = fabs(a[i]);
+    const double dt_force = amag > 0.0 ? sqrt(h[i] / amag) : HUGE_VAL;
+    const double dt_i = dt_force < dt_signal ? dt_force : dt_signal;
+    const double candidate = type[i] == PARTICLE_GAS ? dt_i : HUGE_VAL;
+    dt = candidate < dt ? candidate : dt;
   }
   return par->ccour * dt;
 }
@@ -61,20 +64,48 @@ static void swap_arrays(double **a, double **b) {
   *b = t;
 }
 
+/* The predictor (3), (4), for u and alpha as for v. */
+static void integrate_predict(struct particles *p, double dt, int evolve_u,
+                              int evolve_alpha) {
+  const int n = p->n;
+  double *restrict x = p->x, *restrict v = p->v, *restrict u = p->u;
+  double *restrict alpha = p->alpha;
+  const double *restrict a = p->a, *restrict dudt = p->dudt;
+  const double *restrict dalpha = p->dalpha;
+#pragma omp parallel for simd schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
+  for (int i = 0; i < n; i++) {
+    x[i] += dt * v[i] + 0.5 * dt * dt * a[i]; /* (3) */
+    v[i] += dt * a[i];                        /* (4) */
+    if (evolve_u)
+      u[i] += dt * dudt[i];
+    if (evolve_alpha)
+      alpha[i] += dt * dalpha[i];
+  }
+}
+
+/* The corrector (6), for u and alpha as for v. */
+static void integrate_correct(struct particles *p, double dt, int evolve_u,
+                              int evolve_alpha) {
+  const int n = p->n;
+  double *restrict v = p->v, *restrict u = p->u, *restrict alpha = p->alpha;
+  const double *restrict a = p->a, *restrict a0 = p->a0;
+  const double *restrict dudt = p->dudt, *restrict dudt0 = p->dudt0;
+  const double *restrict dalpha = p->dalpha, *restrict dalpha0 = p->dalpha0;
+#pragma omp parallel for simd schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
+  for (int i = 0; i < n; i++) {
+    v[i] += 0.5 * dt * (a[i] - a0[i]); /* (6) */
+    if (evolve_u)
+      u[i] += 0.5 * dt * (dudt[i] - dudt0[i]);
+    if (evolve_alpha)
+      alpha[i] += 0.5 * dt * (dalpha[i] - dalpha0[i]);
+  }
+}
+
 int integrate_step(const struct params *par, const struct problem *prob,
                    struct particles *p, double dt) {
-  const int n = p->n;
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
-    p->x[i] += dt * p->v[i] + 0.5 * dt * dt * p->a[i]; /* (3) */
-    p->v[i] += dt * p->a[i];                           /* (4) */
-    if (evolve_u)
-      p->u[i] += dt * p->dudt[i];
-    if (evolve_alpha)
-      p->alpha[i] += dt * p->dalpha[i];
-  }
+  integrate_predict(p, dt, evolve_u, evolve_alpha);
   /* The rates of this step become a0, dudt0, ...: the arrays trade
    * places instead of being copied, and derivs fills the others anew. */
   swap_arrays(&p->a, &p->a0);
@@ -84,14 +115,7 @@ int integrate_step(const struct params *par, const struct problem *prob,
     swap_arrays(&p->dalpha, &p->dalpha0);
   if (derivs(par, prob, p) != 0) /* (5); it may reorder the particles */
     return -1;
-#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
-    p->v[i] += 0.5 * dt * (p->a[i] - p->a0[i]); /* (6) */
-    if (evolve_u)
-      p->u[i] += 0.5 * dt * (p->dudt[i] - p->dudt0[i]);
-    if (evolve_alpha)
-      p->alpha[i] += 0.5 * dt * (p->dalpha[i] - p->dalpha0[i]);
-  }
+  integrate_correct(p, dt, evolve_u, evolve_alpha);
   if (par->avswitch == AVSWITCH_CD10)
     switch_cd10(par, p, dt);
   return 0;

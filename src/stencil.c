@@ -1,28 +1,51 @@
 #include "sph/stencil.h"
 
+#include <math.h>
+
 static int min_int(int a, int b) { return a < b ? a : b; }
 static int max_int(int a, int b) { return a > b ? a : b; }
 
-int stencil_covers(const double *x, int n, int start, int end,
-                   const double *reach, int K) {
-  int ok = 1;
-  /* left: j = i - K - 1 (if it exists) is at or beyond x_i - reach_i */
+void stencil_room(const double *x, int n, int start, int end, int K,
+                  double *room) {
+  const int len = end - start;
+  for (int b = 0; b < len; b++)
+    room[b] = HUGE_VAL;
+  /* left: j = i - K - 1 exists for i >= K + 1 */
   for (int i = max_int(start, K + 1); i < end; i++)
-    ok &= x[i - K - 1] <= x[i] - reach[i - start];
-  /* right: j = i + K + 1 (if it exists) is at or beyond x_i + reach_i */
-  for (int i = start; i < min_int(end, n - K - 1); i++)
-    ok &= x[i + K + 1] >= x[i] + reach[i - start];
-  return ok;
+    room[i - start] = fabs(x[i] - x[i - K - 1]);
+  /* right: j = i + K + 1 exists for i < n - K - 1 */
+  const int right_end = min_int(end, n - K - 1);
+#pragma omp simd
+  for (int i = start; i < right_end; i++) {
+    const double r = fabs(x[i] - x[i + K + 1]);
+    room[i - start] = r < room[i - start] ? r : room[i - start];
+  }
+}
+
+int stencil_room_covers(const double *room, const double *hinv, int len,
+                        double support) {
+  int short_of_room = 0;
+#pragma omp simd reduction(| : short_of_room)
+  for (int b = 0; b < len; b++)
+    short_of_room |= room[b] * hinv[b] < support;
+  return !short_of_room;
+}
+
+static int covers(const double *x, int n, int start, int end,
+                  const double *hinv, double support, int K) {
+  double room[STENCIL_BLOCK];
+  stencil_room(x, n, start, end, K, room);
+  return stencil_room_covers(room, hinv, end - start, support);
 }
 
 /* Covering is monotone in K (x is sorted): an exponential search from the
  * guess brackets the smallest covering K, a bisection finds it. */
 int stencil_half_width(const double *x, int n, int start, int end,
-                       const double *reach, int guess) {
+                       const double *hinv, double support, int guess) {
   int good = max_int(guess, 0), bad = -1; /* covers(good), !covers(bad) */
-  if (stencil_covers(x, n, start, end, reach, good)) {
+  if (covers(x, n, start, end, hinv, support, good)) {
     for (int step = 1; good - step >= 0; step *= 2) {
-      if (!stencil_covers(x, n, start, end, reach, good - step)) {
+      if (!covers(x, n, start, end, hinv, support, good - step)) {
         bad = good - step;
         break;
       }
@@ -32,14 +55,14 @@ int stencil_half_width(const double *x, int n, int start, int end,
     bad = good;
     for (int step = 1;; step *= 2) { /* K >= n - 1 covers trivially */
       good = min_int(bad + step, max_int(n - 1, 0));
-      if (stencil_covers(x, n, start, end, reach, good))
+      if (covers(x, n, start, end, hinv, support, good))
         break;
       bad = good;
     }
   }
   while (good - bad > 1) {
     const int mid = bad + (good - bad) / 2;
-    if (stencil_covers(x, n, start, end, reach, mid))
+    if (covers(x, n, start, end, hinv, support, mid))
       good = mid;
     else
       bad = mid;

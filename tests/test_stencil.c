@@ -11,24 +11,33 @@
 
 enum { N = 2000 };
 
-/* Index distance to the farthest j with |x_i - x_j| < reach (x sorted). */
-static int farthest(const double *x, int n, int i, double reach) {
+enum { SUPPORT = 2 };
+
+/* Index distance to the farthest j with q = |x_i - x_j| / h_i < support. */
+static int farthest(const double *x, int n, int i, double hinv) {
   int far = 0;
   for (int j = 0; j < n; j++)
-    if (abs(j - i) > far && fabs(x[i] - x[j]) < reach)
+    if (abs(j - i) > far && fabs(x[i] - x[j]) * hinv < SUPPORT)
       far = abs(j - i);
   return far;
 }
 
+static int covers(const double *x, int start, int end, const double *hinv,
+                  int K) {
+  double room[STENCIL_BLOCK];
+  stencil_room(x, N, start, end, K, room);
+  return stencil_room_covers(room, hinv, end - start, SUPPORT);
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
-  static double x[N], h[N], reach[N];
+  static double x[N], h[N], hinv[N];
   /* uneven spacing; h = 1.2 dx, but 60x larger for 20 particles at the
    * end of block 2 [512, 768): they reach ~144 particles into block 3 */
   for (int i = 0; i < N; i++) {
     x[i] = i + 0.3 * ((i * 7919) % 11) / 11.0;
     h[i] = (i >= 740 && i < 760) ? 72.0 : 1.2;
-    reach[i] = 2.0 * h[i];
+    hinv[i] = 1.0 / h[i];
   }
   const int nblocks = stencil_blocks(N);
   int gather[16], pair[16];
@@ -38,17 +47,17 @@ int main(void) {
     const int end = start + STENCIL_BLOCK < N ? start + STENCIL_BLOCK : N;
     int want = 0;
     for (int i = start; i < end; i++)
-      if (farthest(x, N, i, reach[i]) > want)
-        want = farthest(x, N, i, reach[i]);
+      if (farthest(x, N, i, hinv[i]) > want)
+        want = farthest(x, N, i, hinv[i]);
     /* from a guess too small, right, and too large */
     for (int guess = 0; guess < 200; guess += 37) {
-      const int got = stencil_half_width(x, N, start, end, reach + start, guess);
+      const int got =
+          stencil_half_width(x, N, start, end, hinv + start, SUPPORT, guess);
       exact &= got == want;
     }
-    gather[b] = stencil_half_width(x, N, start, end, reach + start, 1);
-    minimal &= stencil_covers(x, N, start, end, reach + start, gather[b]) &&
-               (gather[b] == 0 ||
-                !stencil_covers(x, N, start, end, reach + start, gather[b] - 1));
+    gather[b] = stencil_half_width(x, N, start, end, hinv + start, SUPPORT, 1);
+    minimal &= covers(x, start, end, hinv + start, gather[b]) &&
+               (gather[b] == 0 || !covers(x, start, end, hinv + start, gather[b] - 1));
   }
   check_true(&t, "half-width = farthest neighbour, from any guess", exact);
   check_true(&t, "half-width covers, and one less does not", minimal);
@@ -64,7 +73,7 @@ int main(void) {
     for (int i = start; i < end; i++)
       for (int j = 0; j < N; j++) {
         const double r = fabs(x[i] - x[j]);
-        if (r < 2.0 * fmax(h[i], h[j]) && abs(i - j) > need)
+        if ((r * hinv[i] < SUPPORT || r * hinv[j] < SUPPORT) && abs(i - j) > need)
           need = abs(i - j);
       }
     covered &= pair[b] >= need;

@@ -1,15 +1,19 @@
 /* Neighbours as fixed index offsets, block by block.
  *
- * The real particles [0, n) are sorted in x, so the particles within a
- * reach R_i of particle i are all in [i - K, i + K] for a large enough
- * half-width K. The pair loops take the particles in blocks of
+ * The real particles [0, n) are sorted in x, so the particles within the
+ * kernel's support of particle i are all in [i - K, i + K] for a large
+ * enough half-width K. The pair loops take the particles in blocks of
  * STENCIL_BLOCK with one K per block and, for each offset k in [-K, K],
  * run one loop over the block's particles i (pairs i, i + k): a loop of
  * fixed length that the compiler vectorises across particles, with no
- * search and no data-dependent branch. A particle beyond the kernel's
- * support adds an exact zero (the kernels are clamped to zero there), so
+ * search and no data-dependent branch. A particle beyond the support adds
+ * an exact zero (the kernels are clamped to zero for q >= support), so
  * every sum is the same, bit for bit, for any K that covers the
- * neighbours: K sets only the cost. */
+ * neighbours: K sets only the cost.
+ *
+ * K covers particle i when the nearest particles outside [i - K, i + K],
+ * i - K - 1 and i + K + 1, are at q = |x_i - x_j| / h_i >= support: its
+ * "room" (the distance to them) times 1/h_i is at least the support. */
 #ifndef SPH_STENCIL_H
 #define SPH_STENCIL_H
 
@@ -19,15 +23,21 @@ static inline int stencil_blocks(int n) {
   return (n + STENCIL_BLOCK - 1) / STENCIL_BLOCK;
 }
 
-/* 1 if every i in [start, end) has all j with |x_i - x_j| < reach[i - start]
- * inside [i - K, i + K] (x sorted, n particles). */
-int stencil_covers(const double *x, int n, int start, int end,
-                   const double *reach, int K);
+/* room[i - start] = min(|x_i - x_{i-K-1}|, |x_i - x_{i+K+1}|) for i in
+ * [start, end), HUGE_VAL for a side with no particle (x sorted, n of
+ * them). */
+void stencil_room(const double *x, int n, int start, int end, int K,
+                  double *room);
 
-/* The smallest K >= 0 that covers [start, end), searched from guess
- * (O(1) checks when the guess is right or off by one). */
+/* 1 if room[b] * hinv[b] >= support for every b in [0, len). */
+int stencil_room_covers(const double *room, const double *hinv, int len,
+                        double support);
+
+/* The smallest K >= 0 that covers [start, end) for the h of hinv
+ * (hinv[i - start] = 1/h_i), searched from guess: O(1) checks when the
+ * guess is right or off by one. */
 int stencil_half_width(const double *x, int n, int start, int end,
-                       const double *reach, int guess);
+                       const double *hinv, double support, int guess);
 
 /* The half-width of the pair loop of every block b: covers every j with
  * |x_i - x_j| < support max(h_i, h_j) for i in b, given each block's
