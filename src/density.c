@@ -35,23 +35,74 @@ struct density_block {
   double rho[STENCIL_BLOCK];    /* the sum (1) for that h */
 };
 
-/* rho_i = sum_{k=-K..K} m_{i+k} W(|x_i - x_{i+k}|, h_i)   (1), in order of
- * increasing k for each i: one vectorised loop over the block per offset. */
-KERNEL_INLINE void density_offsets(kernel_shape f, double norm,
-                                   const struct particles *p,
-                                   struct density_block *blk) {
+/* rho_i = sum_{k=lo..hi} m_{i+k} W(|x_i - x_{i+k}|, h_i)   (1), in order
+ * of increasing k. */
+KERNEL_INLINE double density_stencil(kernel_shape f, double norm,
+                                     const double *restrict x,
+                                     const double *restrict m, int i,
+                                     double hinv, int lo, int hi) {
+  double rho = 0.0;
+#pragma GCC unroll 16 /* in full for constant lo, hi: see density_interior */
+  for (int k = lo; k <= hi; k++)
+    rho += m[i + k] * (norm * hinv * f(fabs(x[i] - x[i + k]) * hinv));
+  return rho;
+}
+
+/* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
+ * one loop vectorised across particles (with K a constant, the stencil
+ * unrolls). */
+KERNEL_INLINE void density_interior(kernel_shape f, double norm,
+                                    const struct particles *p,
+                                    struct density_block *blk, int from,
+                                    int to, int K) {
   const double *restrict x = p->x, *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
   double *restrict rho = blk->rho;
-  const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
-  for (int i = 0; i < e - s; i++)
-    rho[i] = 0.0;
-  for (int k = -K; k <= K; k++) {
-    const int from = s > -k ? s : -k, to = e < n - k ? e : n - k;
+  const int s = blk->start;
 #pragma omp simd
-    for (int i = from; i < to; i++)
-      rho[i - s] += m[i + k] * (norm * hinv[i - s] *
-                                f(fabs(x[i] - x[i + k]) * hinv[i - s]));
+  for (int i = from; i < to; i++)
+    rho[i - s] = density_stencil(f, norm, x, m, i, hinv[i - s], -K, K);
+}
+
+/* Particles [lo, hi) of the block within K of an end of [0, n): their
+ * stencils are cut there. */
+KERNEL_INLINE void density_cut(kernel_shape f, double norm,
+                               const struct particles *p,
+                               struct density_block *blk, int lo, int hi) {
+  const int n = p->n, K = blk->width;
+  for (int i = lo; i < hi; i++)
+    blk->rho[i - blk->start] = density_stencil(
+        f, norm, p->x, p->m, i, blk->hinv[i - blk->start], i - K < 0 ? -i : -K,
+        i + K >= n ? n - 1 - i : K);
+}
+
+/* The sums (1) of the block's particles over their stencils. */
+KERNEL_INLINE void density_offsets(kernel_shape f, double norm,
+                                   const struct particles *p,
+                                   struct density_block *blk) {
+  const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
+  const int from = s > K ? s : K, to = e < n - K ? e : n - K;
+  if (from >= to) { /* every particle near an end */
+    density_cut(f, norm, p, blk, s, e);
+    return;
+  }
+  density_cut(f, norm, p, blk, s, from);
+  density_cut(f, norm, p, blk, to, e);
+  switch (K) { /* the common widths as constants */
+  case 1:
+    density_interior(f, norm, p, blk, from, to, 1);
+    break;
+  case 2:
+    density_interior(f, norm, p, blk, from, to, 2);
+    break;
+  case 3:
+    density_interior(f, norm, p, blk, from, to, 3);
+    break;
+  case 4:
+    density_interior(f, norm, p, blk, from, to, 4);
+    break;
+  default:
+    density_interior(f, norm, p, blk, from, to, K);
   }
 }
 
@@ -136,9 +187,11 @@ static void density_block_compute(const struct params *par, double hfac,
   const int len = blk.end - blk.start;
   const double *m = p->m + blk.start;
   for (int it = 0; it < iterations; it++) {
-    const double *rho = it == 0 ? p->rho + blk.start : blk.rho;
+    const double *restrict rho = it == 0 ? p->rho + blk.start : blk.rho;
+    const double *restrict h = p->h + blk.start;
+#pragma omp simd
     for (int k = 0; k < len; k++) /* (7), ndim = 1 */
-      blk.h[k] = update_h ? hfac * m[k] / rho[k] : p->h[blk.start + k];
+      blk.h[k] = update_h ? hfac * m[k] / rho[k] : h[k];
     density_set_h(p, &blk);
     density_of(p, &blk);
   }

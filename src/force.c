@@ -96,29 +96,97 @@ struct force_block {
   double vsig[STENCIL_BLOCK];
 };
 
-/* The real pairs (i, i + k), k = -K..K: for each offset one vectorised loop
- * over the block. The self pair (r = 0, dW = 0, v_ab = 0) would add
- * exactly zero and is left out. */
+/* Adds the pairs (i, i + k) for k in [lo, hi], k != 0, in order of
+ * increasing k, to particle i's sums. The self pair (r = 0, dW = 0,
+ * v_ab = 0) would add exactly zero and is left out. */
+KERNEL_INLINE void force_stencil(kernel_slope df,
+                                 const struct force_constants *c,
+                                 struct force_arrays f, int i, int lo, int hi,
+                                 struct pair_terms *sum) {
+  /* unrolled in full when lo and hi are constants, as the vectoriser of
+   * the loop over particles needs */
+#pragma GCC unroll 16
+  for (int k = lo; k <= hi; k++) {
+    if (k == 0)
+      continue;
+    const struct pair_terms t = force_pair(df, c, f, i, i + k);
+    sum->a += t.a;
+    sum->dudt += t.dudt;
+    sum->divv += t.divv;
+    sum->vsig = t.vsig > sum->vsig ? t.vsig : sum->vsig;
+  }
+}
+
+/* Block particles [from, to), whose stencils lie inside [0, n): one loop
+ * vectorised across particles (with K a constant, the stencil unrolls). */
+KERNEL_INLINE void force_interior(kernel_slope df,
+                                  const struct force_constants *c,
+                                  const struct particles *p,
+                                  struct force_block *blk, int from, int to,
+                                  int K) {
+  const struct force_arrays f = force_arrays_of(p);
+  double *restrict a = blk->a, *restrict dudt = blk->dudt;
+  double *restrict divv = blk->divv, *restrict vsig = blk->vsig;
+  const int s = blk->start;
+#pragma omp simd
+  for (int i = from; i < to; i++) {
+    struct pair_terms sum = {a[i - s], dudt[i - s], divv[i - s], vsig[i - s]};
+    force_stencil(df, c, f, i, -K, K, &sum);
+    a[i - s] = sum.a;
+    dudt[i - s] = sum.dudt;
+    divv[i - s] = sum.divv;
+    vsig[i - s] = sum.vsig;
+  }
+}
+
+/* Particles [lo, hi) of the block within K of an end of [0, n): their
+ * stencils are cut there. */
+KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
+                             const struct particles *p, int K,
+                             struct force_block *blk, int lo, int hi) {
+  const struct force_arrays f = force_arrays_of(p);
+  const int n = p->n;
+  for (int i = lo; i < hi; i++) {
+    const int b = i - blk->start;
+    struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
+                             blk->vsig[b]};
+    force_stencil(df, c, f, i, i - K < 0 ? -i : -K, i + K >= n ? n - 1 - i : K,
+                  &sum);
+    blk->a[b] = sum.a;
+    blk->dudt[b] = sum.dudt;
+    blk->divv[b] = sum.divv;
+    blk->vsig[b] = sum.vsig;
+  }
+}
+
+/* The real pairs (i, i + k), k = -K..K, of the block's particles. */
 KERNEL_INLINE void force_offsets(kernel_slope df,
                                  const struct force_constants *c,
                                  const struct particles *p, int K,
                                  struct force_block *blk) {
-  const struct force_arrays f = force_arrays_of(p);
-  double *restrict a = blk->a, *restrict dudt = blk->dudt;
-  double *restrict divv = blk->divv, *restrict vsig = blk->vsig;
   const int s = blk->start, e = blk->end, n = p->n;
-  for (int k = -K; k <= K; k++) {
-    if (k == 0)
-      continue;
-    const int from = s > -k ? s : -k, to = e < n - k ? e : n - k;
-#pragma omp simd
-    for (int i = from; i < to; i++) {
-      const struct pair_terms t = force_pair(df, c, f, i, i + k);
-      a[i - s] += t.a;
-      dudt[i - s] += t.dudt;
-      divv[i - s] += t.divv;
-      vsig[i - s] = t.vsig > vsig[i - s] ? t.vsig : vsig[i - s];
-    }
+  const int from = s > K ? s : K, to = e < n - K ? e : n - K;
+  if (from >= to) { /* every particle near an end */
+    force_cut(df, c, p, K, blk, s, e);
+    return;
+  }
+  force_cut(df, c, p, K, blk, s, from);
+  force_cut(df, c, p, K, blk, to, e);
+  switch (K) { /* the common widths as constants */
+  case 1:
+    force_interior(df, c, p, blk, from, to, 1);
+    break;
+  case 2:
+    force_interior(df, c, p, blk, from, to, 2);
+    break;
+  case 3:
+    force_interior(df, c, p, blk, from, to, 3);
+    break;
+  case 4:
+    force_interior(df, c, p, blk, from, to, 4);
+    break;
+  default:
+    force_interior(df, c, p, blk, from, to, K);
   }
 }
 
