@@ -19,11 +19,11 @@ GIT_REV := $(shell git describe --always --dirty --abbrev=12 2>/dev/null || echo
 # -fno-math-errno lets sqrt be one instruction (no errno for sqrt(-1): the
 # NaN is still there for the health check). No reassociation: results stay
 # as the C says, FP traps are never enabled.
-# ARCH: the vector instructions of the machine that builds (AVX2, AVX-512);
-# `make ARCH=` builds for any x86-64. The pair loops vectorise across
-# particles and -std=c99 keeps gcc from fusing multiply-adds, so results
-# are bitwise the same either way.
-ARCH ?= -march=native
+# ARCH: the vector instructions of the machine that builds (AVX2, AVX-512,
+# with 512-bit vectors where there are any); `make ARCH=` builds for any
+# x86-64. The pair loops vectorise across particles and -std=c99 keeps gcc
+# from fusing multiply-adds, so results are bitwise the same either way.
+ARCH ?= -march=native -mprefer-vector-width=512
 ALL_CFLAGS = -std=c99 $(CFLAGS) $(ARCH) $(WARN) $(OPENMP) -fno-trapping-math -fno-math-errno -D_POSIX_C_SOURCE=200809L \
              -Iinclude $(HDF5_CFLAGS) $(GSL_CFLAGS) $(EXTRA_CFLAGS)
 LDLIBS = $(HDF5_LIBS) $(GSL_LIBS) -lm

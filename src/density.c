@@ -195,9 +195,14 @@ static void density_block_compute(const struct params *par, double hfac,
     density_set_h(p, &blk);
     density_of(p, &blk);
   }
+  double *restrict h = p->h + blk.start, *restrict rho = p->rho + blk.start;
+  double *restrict hinv = p->hinv + blk.start, *restrict omega = p->omega + blk.start;
+#pragma omp simd
   for (int k = 0; k < len; k++) {
-    p->h[blk.start + k] = blk.h[k];
-    p->rho[blk.start + k] = blk.rho[k];
+    h[k] = blk.h[k];
+    rho[k] = blk.rho[k];
+    hinv[k] = blk.hinv[k];
+    omega[k] = 1.0; /* the spec's scheme: no grad-h term */
   }
   /* the smallest width for the final h (the pair loop's input and the
    * next call's first guess); blk.width covers it */
@@ -244,11 +249,11 @@ static void density_measure_widths(const struct params *par,
   for (int b = 0; b < nblocks; b++) {
     const int start = b * STENCIL_BLOCK;
     const int end = start + STENCIL_BLOCK < p->n ? start + STENCIL_BLOCK : p->n;
-    double hinv[STENCIL_BLOCK];
     for (int i = start; i < end; i++)
-      hinv[i - start] = 1.0 / p->h[i];
-    p->gather_width[b] = stencil_half_width(p->x, p->n, start, end, hinv,
-                                            p->support, p->gather_width[b]);
+      p->hinv[i] = 1.0 / p->h[i];
+    p->gather_width[b] = stencil_half_width(p->x, p->n, start, end,
+                                            p->hinv + start, p->support,
+                                            p->gather_width[b]);
     if (finish)
       finish(par, p, start, end);
   }
@@ -359,16 +364,10 @@ static int density_solve_gradh(const struct params *par, int periodic,
   return -1;
 }
 
-static void set_omega_one(struct particles *p) {
-  for (int i = 0; i < p->n; i++)
-    p->omega[i] = 1.0;
-}
-
 int density_compute(const struct params *par, int periodic,
                     struct particles *p, density_finish_fn finish) {
   if (par->gradh)
     return density_solve_gradh(par, periodic, p, finish);
-  set_omega_one(p);
   if (par->varh && !periodic) {
     density_blocks(par, par->hfac, p, par->nh_iter, 1, finish);
     return 0;

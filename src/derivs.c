@@ -13,14 +13,14 @@
 
 /* What the pair loop needs of particles [start, end) once their rho and h
  * are known: P and cs, the spec's constant alpha (eqs. 8-9) unless a
- * switch evolves it, and the factors 1/h, 1/rho, P/(Omega rho^2). */
+ * switch evolves it, and the factors 1/rho, P/(Omega rho^2). */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
   eos_compute_range(par, p, start, end);
   if (par->avswitch == AVSWITCH_NONE)
     for (int i = start; i < end; i++)
       p->alpha[i] = par->alpha;
-  force_prepare(p, start, end);
+  force_prepare(p, par->gradh, start, end);
 }
 
 int derivs(const struct params *par, const struct problem *prob,

@@ -7,18 +7,20 @@
 
 #include <math.h>
 
-void force_prepare(struct particles *p, int start, int end) {
-  const double *restrict h = p->h, *restrict rho = p->rho;
-  const double *restrict P = p->P, *restrict omega = p->omega;
-  double *restrict hinv = p->hinv, *restrict rhoinv = p->rhoinv;
-  double *restrict Prho2 = p->Prho2;
+void force_prepare(struct particles *p, int gradh, int start, int end) {
+  const double *restrict rho = p->rho, *restrict P = p->P;
+  const double *restrict omega = p->omega;
+  double *restrict rhoinv = p->rhoinv, *restrict Prho2 = p->Prho2;
 #pragma omp simd
   for (int j = start; j < end; j++) {
-    hinv[j] = 1.0 / h[j];
     rhoinv[j] = 1.0 / rho[j];
-    /* P / (Omega rho^2): Omega = 1 exactly in the spec's scheme */
-    Prho2[j] = P[j] * rhoinv[j] * rhoinv[j] / omega[j];
+    Prho2[j] = P[j] * rhoinv[j] * rhoinv[j];
   }
+  if (!gradh)
+    return; /* Omega = 1 exactly in the spec's scheme */
+#pragma omp simd
+  for (int j = start; j < end; j++)
+    Prho2[j] /= omega[j]; /* P / (Omega rho^2) */
 }
 
 typedef double (*kernel_slope)(double q);
@@ -277,6 +279,24 @@ static void conduction_block(const struct params *par,
   }
 }
 
+/* a, du/dt, v_sig and div v of the block's particles (a = du/dt = 0 for
+ * boundary particles, step 14). */
+static void force_block_store(struct particles *p, const struct force_block *blk) {
+  const int s = blk->start, len = blk->end - blk->start;
+  const int *restrict type = p->type + s;
+  const double *restrict rhoinv = p->rhoinv + s;
+  double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
+  double *restrict vsig = p->vsig + s, *restrict divv = p->divv + s;
+#pragma omp simd
+  for (int k = 0; k < len; k++) {
+    const int gas = type[k] == PARTICLE_GAS;
+    a[k] = gas ? blk->a[k] : 0.0;
+    dudt[k] = gas ? blk->dudt[k] : 0.0;
+    vsig[k] = blk->vsig[k];
+    divv[k] = -blk->divv[k] * rhoinv[k];
+  }
+}
+
 /* Block b: its sums, then a, du/dt, v_sig and div v of its particles. */
 static void force_block_compute(const struct params *par, struct particles *p,
                                 int b) {
@@ -284,20 +304,16 @@ static void force_block_compute(const struct params *par, struct particles *p,
   blk.start = b * STENCIL_BLOCK;
   blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
   const int len = blk.end - blk.start;
+  const double *restrict cs = p->cs + blk.start;
+#pragma omp simd
   for (int k = 0; k < len; k++) {
     blk.a[k] = blk.dudt[k] = blk.divv[k] = 0.0;
-    blk.vsig[k] = p->cs[blk.start + k];
+    blk.vsig[k] = cs[k];
   }
   force_of(par, p, p->pair_width[b], &blk);
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
-  for (int k = 0; k < len; k++) {
-    const int i = blk.start + k, gas = p->type[i] == PARTICLE_GAS;
-    p->a[i] = gas ? blk.a[k] : 0.0;
-    p->dudt[i] = gas ? blk.dudt[k] : 0.0;
-    p->vsig[i] = blk.vsig[k];
-    p->divv[i] = -blk.divv[k] * p->rhoinv[i];
-  }
+  force_block_store(p, &blk);
 }
 
 /* Morris & Monaghan (1997), eq. 7 with their source term:

@@ -7,19 +7,21 @@ static int max_int(int a, int b) { return a > b ? a : b; }
 
 void stencil_room(const double *x, int n, int start, int end, int K,
                   double *room) {
-  const int len = end - start;
-  for (int b = 0; b < len; b++)
-    room[b] = HUGE_VAL;
-  /* left: j = i - K - 1 exists for i >= K + 1 */
-  for (int i = max_int(start, K + 1); i < end; i++)
-    room[i - start] = fabs(x[i] - x[i - K - 1]);
-  /* right: j = i + K + 1 exists for i < n - K - 1 */
-  const int right_end = min_int(end, n - K - 1);
+  /* both sides exist for i in [K + 1, n - K - 1) */
+  const int from = max_int(start, min_int(K + 1, end));
+  const int to = max_int(from, min_int(end, n - K - 1));
+  for (int i = start; i < from; i++) /* no particle K + 1 to the left */
+    room[i - start] = i + K + 1 < n ? fabs(x[i] - x[i + K + 1]) : HUGE_VAL;
+  const double *restrict xs = x;
+  double *restrict r = room - start;
 #pragma omp simd
-  for (int i = start; i < right_end; i++) {
-    const double r = fabs(x[i] - x[i + K + 1]);
-    room[i - start] = r < room[i - start] ? r : room[i - start];
+  for (int i = from; i < to; i++) {
+    const double left = fabs(xs[i] - xs[i - K - 1]);
+    const double right = fabs(xs[i] - xs[i + K + 1]);
+    r[i] = left < right ? left : right;
   }
+  for (int i = to; i < end; i++) /* none K + 1 to the right */
+    room[i - start] = i - K - 1 >= 0 ? fabs(x[i] - x[i - K - 1]) : HUGE_VAL;
 }
 
 int stencil_room_covers(const double *room, const double *hinv, int len,

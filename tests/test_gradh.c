@@ -50,18 +50,18 @@ int main(void) {
   /* Omega = 1 + (h/rho) drho/dh, against a central difference of the
    * density sum of particle 7 at h +- 1e-6 h. */
   const int i = 7;
-  const double h = p.h[i], eps = 1e-6 * h;
+  const double h = p.h[i], eps = 1e-6 * h, omega = p.omega[i];
   double rho_pm[2];
   for (int s = 0; s < 2; s++) {
     p.h[i] = h + (s ? -eps : eps);
-    density_sum(&p); /* recomputes all; only particle i is read */
+    density_sum(&p); /* recomputes all (and sets Omega = 1); reads rho_i */
     rho_pm[s] = p.rho[i];
   }
   p.h[i] = h;
   density_sum(&p);
   const double drho_dh = (rho_pm[0] - rho_pm[1]) / (2 * eps);
   check_close(&t, "Omega matches 1 + (h/rho) drho/dh (finite difference)",
-              p.omega[i], 1.0 + h * drho_dh / p.rho[i], 1e-7);
+              omega, 1.0 + h * drho_dh / p.rho[i], 1e-7);
   particles_free(&p);
 
   const double e1 = energy_error(2e-3), e2 = energy_error(1e-3);

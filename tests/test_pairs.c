@@ -103,7 +103,7 @@ static void compare(struct check_tally *t, const char *label,
     exit(2);
   density_sum(p);
   eos_compute(par, p);
-  force_prepare(p, 0, p->n);
+  force_prepare(p, 0, 0, p->n);
   if (periodic)
     ghosts_refresh(p);
   neighbours_prepare(p);

@@ -28,9 +28,9 @@ struct particles {
   double *a0;    /* a and du/dt of the last step, leapfrog eq. (6) */
   double *dudt0;
   double *vsig;     /* signal speed for the timestep */
-  double *hinv;     /* per-particle factors of the pair loop (force.c): */
-  double *Prho2;    /* 1/h, P/rho^2 and 1/rho, so that it divides nowhere */
-  double *rhoinv;
+  double *hinv;     /* per-particle factors of the pair loop: 1/h (from */
+  double *Prho2;    /* the density step), P/(Omega rho^2) and 1/rho (force */
+  double *rhoinv;   /* prepare), so that the pair loop divides nowhere */
   double *omega; /* grad-h term Omega (1 for the spec's scheme) */
   double *alpha;   /* viscosity alpha of each particle (eqs. 8-9) */
   double *dalpha;  /* its time derivative (avswitch = mm97) */
