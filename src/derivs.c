@@ -60,17 +60,15 @@ static int must_be_positive(const struct params *par, int k) {
   return positive[k];
 }
 
-/* The fast test of every particle at once (one pass, no branches). */
-static int all_healthy(const struct params *par, const struct particles *p) {
-  const int n = p->n;
+int derivs_healthy(const struct params *par, const struct particles *p,
+                   int start, int end) {
   const double floor_u = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
   const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
   const double *restrict u = p->u, *restrict P = p->P, *restrict cs = p->cs;
   const double *restrict a = p->a;
   double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
-#pragma omp parallel for simd schedule(static) reduction(min : healthy) \
-    if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+#pragma omp simd reduction(min : healthy)
+  for (int i = start; i < end; i++) {
     /* inf or NaN if any is; a NaN fails every comparison */
     const double sum = x[i] + h[i] + rho[i] + u[i] + P[i] + cs[i] + a[i];
     const double low = h[i] < rho[i] ? h[i] : rho[i];
@@ -81,6 +79,18 @@ static int all_healthy(const struct params *par, const struct particles *p) {
     healthy = ok < healthy ? ok : healthy;
   }
   return healthy > 0.0;
+}
+
+/* The fast test of every particle, in chunks over the threads. */
+static int all_healthy(const struct params *par, const struct particles *p) {
+  const int n = p->n, chunk = 4096;
+  int healthy = 1;
+#pragma omp parallel for schedule(static) reduction(&& : healthy) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  for (int start = 0; start < n; start += chunk)
+    healthy = derivs_healthy(par, p, start, start + chunk < n ? start + chunk : n) &&
+              healthy;
+  return healthy;
 }
 
 struct derivs_failure derivs_check(const struct params *par,

@@ -5,23 +5,43 @@
 
 #include <math.h>
 
-double integrate_timestep(const struct params *par,
-                          const struct particles *p) {
-  const int n = p->n;
+/* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)); a
+ * NaN candidate is passed over, as fmin would. */
+static double timestep_range(const struct particles *p, int start, int end) {
   const double *restrict h = p->h, *restrict vsig = p->vsig, *restrict a = p->a;
   const int *restrict type = p->type;
   double dt = HUGE_VAL;
-  /* a minimum is the same in any order: bitwise the same on any threads
-   * (a NaN candidate is passed over, as fmin would) */
-#pragma omp parallel for simd schedule(static) reduction(min : dt) \
-    if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+#pragma omp simd reduction(min : dt)
+  for (int i = start; i < end; i++) {
     const double dt_signal = h[i] / vsig[i];
     const double amag = fabs(a[i]);
     const double dt_force = amag > 0.0 ? sqrt(h[i] / amag) : HUGE_VAL;
     const double dt_i = dt_force < dt_signal ? dt_force : dt_signal;
     const double candidate = type[i] == PARTICLE_GAS ? dt_i : HUGE_VAL;
     dt = candidate < dt ? candidate : dt;
+  }
+  return dt;
+}
+
+/* The end-of-step passes go block by block, so that each block is read
+ * from memory once (a minimum is the same in any order: bitwise the same
+ * on any number of threads). */
+enum { END_BLOCK = 2048 };
+
+static int end_blocks(int n) { return (n + END_BLOCK - 1) / END_BLOCK; }
+static int end_block_stop(int n, int b) {
+  return (b + 1) * END_BLOCK < n ? (b + 1) * END_BLOCK : n;
+}
+
+double integrate_timestep(const struct params *par,
+                          const struct particles *p) {
+  const int n = p->n, nblocks = end_blocks(n);
+  double dt = HUGE_VAL;
+#pragma omp parallel for schedule(static) reduction(min : dt) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++) {
+    const double dt_b = timestep_range(p, b * END_BLOCK, end_block_stop(n, b));
+    dt = dt_b < dt ? dt_b : dt;
   }
   return par->ccour * dt;
 }
@@ -35,11 +55,9 @@ double integrate_timestep(const struct params *par,
  * H / (2 l v_sig), l = avdecay; never below alphamin. v_sig is recovered
  * from the timestep's signal speed of force.c, alpha' cs - beta' v.r_hat. */
 static void switch_cd10(const struct params *par, struct particles *p,
-                        double dt) {
-  const int n = p->n;
+                        double dt, int start, int end) {
   const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
-#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+  for (int i = start; i < end; i++) {
     if (p->type[i] != PARTICLE_GAS)
       continue;
     const double alpha_dt = p->alpha[i] > 1.0 ? p->alpha[i] : 1.0;
@@ -64,6 +82,17 @@ static void swap_arrays(double **a, double **b) {
   *b = t;
 }
 
+/* The rates of the step become a0, dudt0, ...: the arrays trade places
+ * instead of being copied, and derivs fills the others anew. (The sort
+ * in derivs moves both alike, so a second swap undoes the first.) */
+static void swap_rates(struct particles *p, int evolve_alpha) {
+  swap_arrays(&p->a, &p->a0);
+  swap_arrays(&p->dudt, &p->dudt0);
+  swap_arrays(&p->divv, &p->divv0);
+  if (evolve_alpha)
+    swap_arrays(&p->dalpha, &p->dalpha0);
+}
+
 /* The predictor (3), (4), for u and alpha as for v. */
 static void integrate_predict(struct particles *p, double dt, int evolve_u,
                               int evolve_alpha) {
@@ -83,16 +112,15 @@ static void integrate_predict(struct particles *p, double dt, int evolve_u,
   }
 }
 
-/* The corrector (6), for u and alpha as for v. */
+/* The corrector (6) of particles [start, end), for u and alpha as for v. */
 static void integrate_correct(struct particles *p, double dt, int evolve_u,
-                              int evolve_alpha) {
-  const int n = p->n;
+                              int evolve_alpha, int start, int end) {
   double *restrict v = p->v, *restrict u = p->u, *restrict alpha = p->alpha;
   const double *restrict a = p->a, *restrict a0 = p->a0;
   const double *restrict dudt = p->dudt, *restrict dudt0 = p->dudt0;
   const double *restrict dalpha = p->dalpha, *restrict dalpha0 = p->dalpha0;
-#pragma omp parallel for simd schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+#pragma omp simd
+  for (int i = start; i < end; i++) {
     v[i] += 0.5 * dt * (a[i] - a0[i]); /* (6) */
     if (evolve_u)
       u[i] += 0.5 * dt * (dudt[i] - dudt0[i]);
@@ -101,22 +129,48 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
   }
 }
 
-int integrate_step(const struct params *par, const struct problem *prob,
-                   struct particles *p, double dt) {
+/* The end of the step, block by block: the corrector, the cd10 switch,
+ * then the checks of the new state (the next timestep and the health
+ * check's fast pass) while the block is in cache. */
+static struct step_checks integrate_finish(const struct params *par,
+                                           struct particles *p, double dt) {
+  const int n = p->n, nblocks = end_blocks(n);
+  const int evolve_u = par->eos == EOS_ADIABATIC;
+  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  double dt_min = HUGE_VAL;
+  int healthy = 1;
+#pragma omp parallel for schedule(static) reduction(min : dt_min) \
+    reduction(&& : healthy) if (n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++) {
+    const int start = b * END_BLOCK, end = end_block_stop(n, b);
+    integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
+    if (par->avswitch == AVSWITCH_CD10)
+      switch_cd10(par, p, dt, start, end);
+    const double dt_b = timestep_range(p, start, end);
+    dt_min = dt_b < dt_min ? dt_b : dt_min;
+    healthy = healthy && derivs_healthy(par, p, start, end);
+  }
+  const struct step_checks c = {par->ccour * dt_min, healthy};
+  return c;
+}
+
+int integrate_step_checked(const struct params *par,
+                           const struct problem *prob, struct particles *p,
+                           double dt, struct step_checks *checks) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
   integrate_predict(p, dt, evolve_u, evolve_alpha);
-  /* The rates of this step become a0, dudt0, ...: the arrays trade
-   * places instead of being copied, and derivs fills the others anew. */
-  swap_arrays(&p->a, &p->a0);
-  swap_arrays(&p->dudt, &p->dudt0);
-  swap_arrays(&p->divv, &p->divv0);
-  if (evolve_alpha)
-    swap_arrays(&p->dalpha, &p->dalpha0);
-  if (derivs(par, prob, p) != 0) /* (5); it may reorder the particles */
+  swap_rates(p, evolve_alpha);
+  if (derivs(par, prob, p) != 0) { /* (5); it may reorder the particles */
+    swap_rates(p, evolve_alpha); /* a crash file shows the last rates */
     return -1;
-  integrate_correct(p, dt, evolve_u, evolve_alpha);
-  if (par->avswitch == AVSWITCH_CD10)
-    switch_cd10(par, p, dt);
+  }
+  *checks = integrate_finish(par, p, dt);
   return 0;
+}
+
+int integrate_step(const struct params *par, const struct problem *prob,
+                   struct particles *p, double dt) {
+  struct step_checks checks;
+  return integrate_step_checked(par, prob, p, dt, &checks);
 }

@@ -409,10 +409,10 @@ static double step_towards(double dt, double remaining, int *lands) {
 static int evolve(struct run_state *r) {
   const double tmax = r->par->tmax;
   long tiny_steps = 0; /* steps in a row with dt below the stall floor */
+  double dt_cfl = integrate_timestep(r->par, &r->p);
   while (r->t < tmax) {
     const double target = next_target(r);
     int lands;
-    const double dt_cfl = integrate_timestep(r->par, &r->p);
     if (check_timestep(r, dt_cfl, &tiny_steps) != 0)
       return -1;
     const double dt = step_towards(dt_cfl, target - r->t, &lands);
@@ -421,7 +421,8 @@ static int evolve(struct run_state *r) {
               dt, r->step, r->t);
       return -1;
     }
-    if (integrate_step(r->par, r->prob, &r->p, dt) != 0) {
+    struct step_checks checks;
+    if (integrate_step_checked(r->par, r->prob, &r->p, dt, &checks) != 0) {
       /* derivs said why (h not converged, ghosts that do not fit) */
       fprintf(stderr, "sph1d: error: the step from t = %.10g (step %ld) "
                       "failed\n",
@@ -432,8 +433,9 @@ static int evolve(struct run_state *r) {
     r->step++;
     r->steps_run++;
     r->t = lands ? target : r->t + dt;
-    if (log_step(r, dt) != 0 || check_health(r) != 0)
+    if (log_step(r, dt) != 0 || (!checks.healthy && check_health(r) != 0))
       return -1;
+    dt_cfl = checks.dt_cfl;
     const int stop = r->par->maxsteps > 0 && r->steps_run >= r->par->maxsteps;
     if (lands || stop) {
       if (write_snapshot(r, "snap", r->next_snapshot) != 0)

@@ -55,8 +55,11 @@ int stencil_half_width(const double *x, int n, int start, int end,
     }
   } else {
     bad = good;
-    for (int step = 1;; step *= 2) { /* K >= n - 1 covers trivially */
-      good = min_int(bad + step, max_int(n - 1, 0));
+    const int widest = max_int(n - 1, 0); /* every particle in the stencil */
+    if (bad >= widest || !covers(x, n, start, end, hinv, support, widest))
+      return max_int(bad, widest); /* nothing covers: a negative h */
+    for (int step = 1;; step *= 2) { /* ends: widest covers */
+      good = min_int(bad + step, widest);
       if (covers(x, n, start, end, hinv, support, good))
         break;
       bad = good;

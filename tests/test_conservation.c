@@ -54,8 +54,41 @@ static double momentum_drift(void) {
   return worst;
 }
 
+/* A step whose derivs fails (here: no room for the periodic ghosts) must
+ * leave a, du/dt and div v of the state it started from, for the crash
+ * file: the leapfrog trades the rate arrays for the step and back. */
+static int failed_step_keeps_rates(void) {
+  struct params par;
+  struct particles p;
+  const struct problem *prob =
+      SIM_START(&par, &p, "problem=wave", "nx=200", "nmax=1000",
+                "eos=adiabatic", "avswitch=cd10");
+  for (int s = 0; s < 3; s++)
+    if (integrate_step(&par, prob, &p, integrate_timestep(&par, &p)) != 0)
+      exit(2);
+  const int n = p.n;
+  double *before = malloc(3 * (size_t)n * sizeof *before);
+  for (int i = 0; i < n; i++) {
+    before[3 * p.id[i]] = p.a[i];
+    before[3 * p.id[i] + 1] = p.dudt[i];
+    before[3 * p.id[i] + 2] = p.divv[i];
+  }
+  p.capacity = p.n + 1; /* the next ghosts_update finds no room */
+  const int failed = integrate_step(&par, prob, &p, 1e-4) != 0;
+  int same = 0;
+  for (int i = 0; i < n; i++)
+    same += p.a[i] == before[3 * p.id[i]] &&
+            p.dudt[i] == before[3 * p.id[i] + 1] &&
+            p.divv[i] == before[3 * p.id[i] + 2];
+  free(before);
+  particles_free(&p);
+  return failed && same == n;
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
+  check_true(&t, "a step whose derivs fails keeps the state's a, du/dt, div v",
+             failed_step_keeps_rates());
   /* Pair forces are antisymmetric term by term; what is left is the
    * round-off of sums of ~50 terms per particle: ~1e-15 per step. */
   check_close(&t, "momentum: |sum m v - P0| / sum m|v| (400 steps)",

@@ -86,5 +86,11 @@ int main(void) {
              pair[1] == gather[2] && pair[3] == gather[2]);
   check_true(&t, "blocks farther away keep the narrow width 2",
              pair[0] == 2 && pair[4] == 2 && pair[7] == 2);
+  /* a negative h (a corrupt restart file, say) has no covering width: the
+   * search must stop at every particle, n - 1, for the health check to
+   * report it */
+  hinv[300] = -1.0;
+  check_true(&t, "a negative h gives K = n - 1, and the search ends",
+             stencil_half_width(x, N, 256, 512, hinv + 256, SUPPORT, 2) == N - 1);
   return check_summary(&t, "test_stencil");
 }

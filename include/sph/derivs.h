@@ -24,4 +24,9 @@ struct derivs_failure {
 struct derivs_failure derivs_check(const struct params *par,
                                    const struct particles *p);
 
+/* 1 if derivs_check() would find no failure among particles [start, end)
+ * (the fast test: one vectorised pass, on the calling thread). */
+int derivs_healthy(const struct params *par, const struct particles *p,
+                   int start, int end);
+
 #endif

@@ -24,4 +24,16 @@ double integrate_timestep(const struct params *par, const struct particles *p);
 int integrate_step(const struct params *par, const struct problem *prob,
                    struct particles *p, double dt);
 
+/* What integrate_step_checked learns of the new state on its way. */
+struct step_checks {
+  double dt_cfl; /* integrate_timestep() of the new state */
+  int healthy;   /* 0 if derivs_check() would find a failure */
+};
+
+/* integrate_step, which also fills checks (in the same pass through
+ * memory as the corrector). */
+int integrate_step_checked(const struct params *par,
+                           const struct problem *prob, struct particles *p,
+                           double dt, struct step_checks *checks);
+
 #endif
