@@ -1,5 +1,6 @@
 #include "sph/particles.h"
 
+#include "sph/parallel.h"
 #include "sph/stencil.h"
 
 #include <stdlib.h>
@@ -94,7 +95,21 @@ static void move_down(struct particles *p, int i, int j) {
   }
 }
 
+/* 1 if the real particles are in order of x (a parallel scan: between
+ * steps they nearly always are, and then nothing else is done). */
+static int sorted(const struct particles *p) {
+  const double *restrict x = p->x;
+  int out_of_order = 0;
+#pragma omp parallel for simd schedule(static) reduction(| : out_of_order) \
+    if (p->n >= PARALLEL_MIN_PARTICLES)
+  for (int i = 1; i < p->n; i++)
+    out_of_order |= x[i] < x[i - 1];
+  return !out_of_order;
+}
+
 int particles_sort(struct particles *p) {
+  if (sorted(p))
+    return 0;
   int moved = 0;
   for (int i = 1; i < p->n; i++) {
     if (!(p->x[i] < p->x[i - 1]))
