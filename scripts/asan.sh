@@ -8,9 +8,9 @@
 # program to fail; any report, failed test or failed build makes the exit
 # status non-zero.
 # pytest runs with -m "not slow" (ASAN_PYTEST_MARK='' runs everything) and
-# without tests/test_golden.py: its bit-for-bit digests hold for the normal
-# build only (the instrumentation stops gcc vectorising the `omp simd`
-# reductions in force.c, which changes the order of the sums).
+# without tests/test_golden.py: its bit-for-bit digests are checked for the
+# normal gcc build only (at any vector width; clang, the default here,
+# contracts multiply-adds into FMAs, which rounds differently).
 # Compiler: ASAN_CC, else clang when it can build and link OpenMP (Debian:
 # libomp-14-dev), else gcc. With gcc, UBSan ignores log_path when ASan is
 # linked too (GCC bug 94328): its reports then go to stderr, and only the C

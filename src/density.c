@@ -64,16 +64,26 @@ KERNEL_INLINE void density_interior(kernel_shape f, double norm,
     rho[i - s] = density_stencil(f, norm, x, m, i, hinv[i - s], -K, K);
 }
 
-/* Particles [lo, hi) of the block within K of an end of [0, n): their
- * stencils are cut there. */
+/* Particles [lo, hi) of the block one by one: each summed over its own
+ * neighbours only (found by walking out from i until q >= support, at
+ * most K and the ends of [0, n)), which are the stencil's nonzero terms
+ * in the same order: the same sum. For the particles near the ends, and
+ * for wide stencils (a particle with a far larger h than its block). */
 KERNEL_INLINE void density_cut(kernel_shape f, double norm,
                                const struct particles *p,
                                struct density_block *blk, int lo, int hi) {
+  const double *x = p->x, support = p->support;
   const int n = p->n, K = blk->width;
-  for (int i = lo; i < hi; i++)
-    blk->rho[i - blk->start] = density_stencil(
-        f, norm, p->x, p->m, i, blk->hinv[i - blk->start], i - K < 0 ? -i : -K,
-        i + K >= n ? n - 1 - i : K);
+  for (int i = lo; i < hi; i++) {
+    const double hinv = blk->hinv[i - blk->start];
+    const int left = i - K < 0 ? i : K, right = i + K >= n ? n - 1 - i : K;
+    int l = 0, r = 0;
+    while (l < left && fabs(x[i] - x[i - l - 1]) * hinv < support)
+      l++;
+    while (r < right && fabs(x[i] - x[i + r + 1]) * hinv < support)
+      r++;
+    blk->rho[i - blk->start] = density_stencil(f, norm, x, p->m, i, hinv, -l, r);
+  }
 }
 
 /* The sums (1) of the block's particles over their stencils. */
@@ -101,8 +111,8 @@ KERNEL_INLINE void density_offsets(kernel_shape f, double norm,
   case 4:
     density_interior(f, norm, p, blk, from, to, 4);
     break;
-  default:
-    density_interior(f, norm, p, blk, from, to, K);
+  default: /* wide stencils: particle by particle */
+    density_cut(f, norm, p, blk, from, to);
   }
 }
 

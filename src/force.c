@@ -141,8 +141,11 @@ KERNEL_INLINE void force_interior(kernel_slope df,
   }
 }
 
-/* Particles [lo, hi) of the block within K of an end of [0, n): their
- * stencils are cut there. */
+/* Particles [lo, hi) of the block one by one: the pair terms only for the
+ * pairs that interact (q < support for h_i or h_j) among [i - K, i + K]
+ * within [0, n), in order of increasing k; the others would add exact
+ * zeros. For the particles near the ends, and for wide stencils (a
+ * particle with a far larger h than its neighbours). */
 KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
                              const struct particles *p, int K,
                              struct force_block *blk, int lo, int hi) {
@@ -152,8 +155,17 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
     const int b = i - blk->start;
     struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
                              blk->vsig[b]};
-    force_stencil(df, c, f, i, i - K < 0 ? -i : -K, i + K >= n ? n - 1 - i : K,
-                  &sum);
+    const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
+    for (int j = first; j <= last; j++) {
+      const double r = fabs(f.x[i] - f.x[j]);
+      if (j == i || (r * f.hinv[i] >= c->support && r * f.hinv[j] >= c->support))
+        continue;
+      const struct pair_terms t = force_pair(df, c, f, i, j);
+      sum.a += t.a;
+      sum.dudt += t.dudt;
+      sum.divv += t.divv;
+      sum.vsig = t.vsig > sum.vsig ? t.vsig : sum.vsig;
+    }
     blk->a[b] = sum.a;
     blk->dudt[b] = sum.dudt;
     blk->divv[b] = sum.divv;
@@ -187,8 +199,8 @@ KERNEL_INLINE void force_offsets(kernel_slope df,
   case 4:
     force_interior(df, c, p, blk, from, to, 4);
     break;
-  default:
-    force_interior(df, c, p, blk, from, to, K);
+  default: /* wide stencils: particle by particle */
+    force_cut(df, c, p, K, blk, from, to);
   }
 }
 
