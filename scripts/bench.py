@@ -22,6 +22,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import FuncFormatter  # noqa: E402
 
 from sph_snap import save_figure  # noqa: E402
 
@@ -73,6 +74,9 @@ def plot(results: list[dict], out: Path) -> None:
         ax.loglog([r["n"] for r in rows], [r["ns_per_particle_step"] for r in rows],
                   marker=marker, label=f"{threads} thread{'s' if threads > 1 else ''}")
     ax.axhline(40, color="0.5", ls="--", label="target: 40 ns (1 thread, N = 1e6)")
+    plain = FuncFormatter(lambda value, _: f"{value:g}")  # 60, not 6x10^1
+    ax.yaxis.set_major_formatter(plain)
+    ax.yaxis.set_minor_formatter(plain)
     ax.set_xlabel("number of particles N")
     ax.set_ylabel("ns per particle per step (median)")
     ax.set_title("sph1d: cost of a full step, Sod shock tube")
