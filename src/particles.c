@@ -48,7 +48,7 @@ int particles_alloc(struct particles *p, int capacity) {
           NULL;
   for (int k = 0; k < NINT; k++)
     ok &= (*int_field(p, k) = calloc((size_t)capacity, sizeof(int))) != NULL;
-  const size_t nblocks = (size_t)stencil_blocks(capacity) + 1;
+  const size_t nblocks = (size_t)stencil_blocks(capacity) + 1; /* never 0 */
   ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
   if (!ok) {

@@ -1,7 +1,9 @@
-/* Neighbour finding in 1D without any O(N^2) loop. The real particles
- * [0, n) and the ghosts [n, n + nghost) are each sorted in x, so the
- * neighbours of a particle are one contiguous window in each block, found
- * by a sweep that starts from the previous particle's window.
+/* Neighbour windows found by search, for what the block stencils
+ * (stencil.h) leave: the ghosts [n, n + nghost) of periodic problems, and
+ * the gradh solver, whose trial h changes within a particle's iteration.
+ * Both blocks, real and ghost, are sorted in x, so the neighbours of a
+ * particle are one contiguous window in each, found from a hint (the
+ * previous particle's window) in O(1).
  *
  * For pair interactions (eq. 2), j may see i through h_i or h_j. The reach
  * arrays of the ghost block make the ghost window exact:
@@ -61,11 +63,6 @@ static inline void neighbours_gather_h(const struct particles *p, int i,
     return; /* no ghosts: the ghost window stays empty */
   w->glo = neighbours_first_above(x, n, end, x[i] - reach, w->glo);
   w->ghi = neighbours_first_at_least(x, n, end, x[i] + reach, w->ghi);
-}
-
-static inline void neighbours_gather(const struct particles *p, int i,
-                                     struct neighbour_window *w) {
-  neighbours_gather_h(p, i, p->h[i], w);
 }
 
 /* The ghosts [glo, ghi) that may pair with real particle i: every ghost g
