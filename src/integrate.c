@@ -5,22 +5,24 @@
 
 #include <math.h>
 
-/* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)); a
- * NaN candidate is passed over, as fmin would. */
+/* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)), as
+ * min(min h / vsig, sqrt(min h / |a|)): the same number, since sqrt is
+ * correctly rounded and so never decreasing, with one square root in all.
+ * A NaN candidate is passed over, as fmin would. */
 static double timestep_range(const struct particles *p, int start, int end) {
   const double *restrict h = p->h, *restrict vsig = p->vsig, *restrict a = p->a;
   const int *restrict type = p->type;
-  double dt = HUGE_VAL;
-#pragma omp simd reduction(min : dt)
+  double dt_signal = HUGE_VAL, dt_force2 = HUGE_VAL;
+#pragma omp simd reduction(min : dt_signal, dt_force2)
   for (int i = start; i < end; i++) {
-    const double dt_signal = h[i] / vsig[i];
-    const double amag = fabs(a[i]);
-    const double dt_force = amag > 0.0 ? sqrt(h[i] / amag) : HUGE_VAL;
-    const double dt_i = dt_force < dt_signal ? dt_force : dt_signal;
-    const double candidate = type[i] == PARTICLE_GAS ? dt_i : HUGE_VAL;
-    dt = candidate < dt ? candidate : dt;
+    const double signal = h[i] / vsig[i];
+    const double force2 = h[i] / fabs(a[i]); /* +inf for a = 0: no limit */
+    const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
+    dt_signal = gas > 0.0 && signal < dt_signal ? signal : dt_signal;
+    dt_force2 = gas > 0.0 && force2 < dt_force2 ? force2 : dt_force2;
   }
-  return dt;
+  const double dt_force = dt_force2 < HUGE_VAL ? sqrt(dt_force2) : HUGE_VAL;
+  return dt_force < dt_signal ? dt_force : dt_signal;
 }
 
 /* The end-of-step passes go block by block, so that each block is read
