@@ -157,6 +157,8 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
                              blk->vsig[b]};
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
+      /* q as force_pair computes it (keep the two the same: the skipped
+       * terms are exact zeros only for that q) */
       const double r = fabs(f.x[i] - f.x[j]);
       if (j == i || (r * f.hinv[i] >= c->support && r * f.hinv[j] >= c->support))
         continue;

@@ -6,9 +6,10 @@
 #include <math.h>
 
 /* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)), as
- * min(min h / vsig, sqrt(min h / |a|)): the same number, since sqrt is
- * correctly rounded and so never decreasing, with one square root in all.
- * A NaN candidate is passed over, as fmin would. */
+ * min(min h / vsig, sqrt(min h / |a|)): the same number for a healthy
+ * state, since sqrt is correctly rounded and so never decreasing, with one
+ * square root in all. A NaN h / vsig or h / |a| is passed over on its own,
+ * as fmin would. */
 static double timestep_range(const struct particles *p, int start, int end) {
   const double *restrict h = p->h, *restrict vsig = p->vsig, *restrict a = p->a;
   const int *restrict type = p->type;
@@ -150,7 +151,7 @@ static struct step_checks integrate_finish(const struct params *par,
       switch_cd10(par, p, dt, start, end);
     const double dt_b = timestep_range(p, start, end);
     dt_min = dt_b < dt_min ? dt_b : dt_min;
-    healthy = healthy && derivs_healthy(par, p, start, end);
+    healthy = derivs_healthy(par, p, start, end) && healthy;
   }
   const struct step_checks c = {par->ccour * dt_min, healthy};
   return c;

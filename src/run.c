@@ -509,7 +509,7 @@ static int resume(struct run_state *r, const char *snapshot) {
                             r->par) != 0 ||
       open_ev(r, 1) != 0)
     return -1;
-  return 0;
+  return check_health(r); /* a damaged snapshot: which particle, and what */
 }
 
 static int run_from(const struct params *par, const char *snapshot) {

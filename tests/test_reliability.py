@@ -134,3 +134,20 @@ def test_stalled_run_stops_with_a_crash_file(tmp_path):
     assert result.returncode != 0
     assert "has stalled" in result.stderr and "numerical failure at step" in result.stderr
     assert len(list(out.glob("crash_*.h5"))) == 1
+
+
+def test_restart_from_a_damaged_snapshot_names_the_particle(tmp_path):
+    """A snapshot edited to hold h < 0 for one particle: the restart stops
+    before its first step, naming the particle and the quantity (not with
+    a bare 'timestep' error)."""
+    out = tmp_path / "run"
+    assert run([SOD, "tmax=0.01", "dtout=0.005", f"outdir={out}"]).returncode == 0
+    snap = out / "snap_00001.h5"
+    with h5py.File(snap, "r+") as f:
+        ids = f["id"][:]
+        h = f["h"][:]
+        h[100] = -h[100]
+        f["h"][:] = h
+    result = run(["--restart", snap, f"outdir={tmp_path / 'resumed'}"])
+    assert result.returncode != 0
+    assert f"particle id {ids[100]} " in result.stderr and " has h = -" in result.stderr
