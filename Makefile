@@ -63,7 +63,7 @@ help:
 	@echo "  make deps             install Debian packages (as root) and .venv"
 	@echo "  make clean            remove build/ bin/ (not runs/ or .venv)"
 	@echo "  make clean-runs       remove the run outputs under runs/"
-	@echo "  ARCH=...              vector flags (default -march=native ...; ARCH= for any x86-64)"
+	@echo "  ARCH=...              vector flags (default -march=native ...; ARCH= for any x86-64; make clean first)"
 
 all: $(BIN)/sph1d
 
