@@ -98,6 +98,31 @@ struct force_block {
   double vsig[STENCIL_BLOCK];
 };
 
+/* sum += t: the sums add, the signal speed is the larger. */
+KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
+                                  const struct pair_terms *t) {
+  sum->a += t->a;
+  sum->dudt += t->dudt;
+  sum->divv += t->divv;
+  sum->vsig = t->vsig > sum->vsig ? t->vsig : sum->vsig;
+}
+
+/* Particle b's sums in the block, and back. */
+KERNEL_INLINE struct pair_terms force_block_get(const struct force_block *blk,
+                                                int b) {
+  const struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
+                                 blk->vsig[b]};
+  return sum;
+}
+
+KERNEL_INLINE void force_block_put(struct force_block *blk, int b,
+                                   const struct pair_terms *sum) {
+  blk->a[b] = sum->a;
+  blk->dudt[b] = sum->dudt;
+  blk->divv[b] = sum->divv;
+  blk->vsig[b] = sum->vsig;
+}
+
 /* Adds the pairs (i, i + k) for k in [lo, hi], k != 0, in order of
  * increasing k, to particle i's sums. The self pair (r = 0, dW = 0,
  * v_ab = 0) would add exactly zero and is left out. */
@@ -112,10 +137,7 @@ KERNEL_INLINE void force_stencil(kernel_slope df,
     if (k == 0)
       continue;
     const struct pair_terms t = force_pair(df, c, f, i, i + k);
-    sum->a += t.a;
-    sum->dudt += t.dudt;
-    sum->divv += t.divv;
-    sum->vsig = t.vsig > sum->vsig ? t.vsig : sum->vsig;
+    pair_terms_add(sum, &t);
   }
 }
 
@@ -153,8 +175,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
   const int n = p->n;
   for (int i = lo; i < hi; i++) {
     const int b = i - blk->start;
-    struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
-                             blk->vsig[b]};
+    struct pair_terms sum = force_block_get(blk, b);
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
       /* q as force_pair computes it (keep the two the same: the skipped
@@ -163,15 +184,9 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
       if (j == i || (r * f.hinv[i] >= c->support && r * f.hinv[j] >= c->support))
         continue;
       const struct pair_terms t = force_pair(df, c, f, i, j);
-      sum.a += t.a;
-      sum.dudt += t.dudt;
-      sum.divv += t.divv;
-      sum.vsig = t.vsig > sum.vsig ? t.vsig : sum.vsig;
+      pair_terms_add(&sum, &t);
     }
-    blk->a[b] = sum.a;
-    blk->dudt[b] = sum.dudt;
-    blk->divv[b] = sum.divv;
-    blk->vsig[b] = sum.vsig;
+    force_block_put(blk, b, &sum);
   }
 }
 
@@ -216,13 +231,12 @@ KERNEL_INLINE void force_ghosts(kernel_slope df,
   for (int i = blk->start; i < blk->end; i++) {
     const int b = i - blk->start;
     neighbours_pair_ghosts(p, i, &w);
+    struct pair_terms sum = force_block_get(blk, b);
     for (int j = w.glo; j < w.ghi; j++) {
       const struct pair_terms t = force_pair(df, c, f, i, j);
-      blk->a[b] += t.a;
-      blk->dudt[b] += t.dudt;
-      blk->divv[b] += t.divv;
-      blk->vsig[b] = t.vsig > blk->vsig[b] ? t.vsig : blk->vsig[b];
+      pair_terms_add(&sum, &t);
     }
+    force_block_put(blk, b, &sum);
   }
 }
 
