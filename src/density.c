@@ -11,17 +11,16 @@
 
 typedef double (*kernel_shape)(double q);
 
-/* sum_b m_b W(|x_a - x_b|, h_a) over the ghosts [lo, hi) of particle i
- * (a short window, found by search), for the kernel shape f. */
-KERNEL_INLINE double density_window(kernel_shape f, double norm,
-                                    const double *restrict x,
+/* sum_b m_b f(|x_a - x_b| / h_a) over the ghosts [lo, hi) of particle i
+ * (a short window, found by search), for the kernel shape f: (1) without
+ * its factor sigma / h_a. */
+KERNEL_INLINE double density_window(kernel_shape f, const double *restrict x,
                                     const double *restrict m, double xi,
                                     double hinv, int lo, int hi) {
-  const double scale = norm * hinv;
-  double rho = 0.0;
+  double sum = 0.0;
   for (int j = lo; j < hi; j++)
-    rho += m[j] * (scale * f(fabs(xi - x[j]) * hinv));
-  return rho;
+    sum += m[j] * f(fabs(xi - x[j]) * hinv);
+  return sum;
 }
 
 /* One block's work: its particles [start, end) and their trial h. */
@@ -29,39 +28,36 @@ struct density_block {
   int start, end;
   int width;                    /* the stencil half-width in use */
   int glo, ghi;                 /* ghost window of the last edge particle */
-  double h[STENCIL_BLOCK];      /* trial h of each particle */
-  double hinv[STENCIL_BLOCK];   /* 1 / h */
+  double hinv[STENCIL_BLOCK];   /* 1 / h for the trial h of each particle */
   double room[STENCIL_BLOCK];   /* stencil_room for width */
-  double rho[STENCIL_BLOCK];    /* the sum (1) for that h */
+  double sum[STENCIL_BLOCK];    /* sum_b m_b f(q_ab) for that h */
 };
 
-/* rho_i = sum_{k=lo..hi} m_{i+k} W(|x_i - x_{i+k}|, h_i)   (1), in order
- * of increasing k. */
-KERNEL_INLINE double density_stencil(kernel_shape f, double norm,
-                                     const double *restrict x,
+/* rho_i = (sigma / h_i) sum_{k=lo..hi} m_{i+k} f(|x_i - x_{i+k}| / h_i)
+ * (1): the sum, in order of increasing k. */
+KERNEL_INLINE double density_stencil(kernel_shape f, const double *restrict x,
                                      const double *restrict m, int i,
                                      double hinv, int lo, int hi) {
-  double rho = 0.0;
+  double sum = 0.0;
 #pragma GCC unroll 16 /* in full for constant lo, hi: see density_interior */
   for (int k = lo; k <= hi; k++)
-    rho += m[i + k] * (norm * hinv * f(fabs(x[i] - x[i + k]) * hinv));
-  return rho;
+    sum += m[i + k] * f(fabs(x[i] - x[i + k]) * hinv);
+  return sum;
 }
 
 /* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
  * one loop vectorised across particles (with K a constant, the stencil
  * unrolls). */
-KERNEL_INLINE void density_interior(kernel_shape f, double norm,
-                                    const struct particles *p,
+KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
                                     struct density_block *blk, int from,
                                     int to, int K) {
   const double *restrict x = p->x, *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
-  double *restrict rho = blk->rho;
+  double *restrict sum = blk->sum;
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++)
-    rho[i - s] = density_stencil(f, norm, x, m, i, hinv[i - s], -K, K);
+    sum[i - s] = density_stencil(f, x, m, i, hinv[i - s], -K, K);
 }
 
 /* Particles [lo, hi) of the block one by one: each summed over its own
@@ -69,8 +65,7 @@ KERNEL_INLINE void density_interior(kernel_shape f, double norm,
  * most K and the ends of [0, n)), which are the stencil's nonzero terms
  * in the same order: the same sum. For the particles near the ends, and
  * for wide stencils (a particle with a far larger h than its block). */
-KERNEL_INLINE void density_cut(kernel_shape f, double norm,
-                               const struct particles *p,
+KERNEL_INLINE void density_cut(kernel_shape f, const struct particles *p,
                                struct density_block *blk, int lo, int hi) {
   const double *x = p->x, support = p->support;
   const int n = p->n, K = blk->width;
@@ -82,83 +77,79 @@ KERNEL_INLINE void density_cut(kernel_shape f, double norm,
       l++;
     while (r < right && fabs(x[i] - x[i + r + 1]) * hinv < support)
       r++;
-    blk->rho[i - blk->start] = density_stencil(f, norm, x, p->m, i, hinv, -l, r);
+    blk->sum[i - blk->start] = density_stencil(f, x, p->m, i, hinv, -l, r);
   }
 }
 
 /* The sums (1) of the block's particles over their stencils. */
-KERNEL_INLINE void density_offsets(kernel_shape f, double norm,
-                                   const struct particles *p,
+KERNEL_INLINE void density_offsets(kernel_shape f, const struct particles *p,
                                    struct density_block *blk) {
   const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
   const int from = s > K ? s : K, to = e < n - K ? e : n - K;
   if (from >= to) { /* every particle near an end */
-    density_cut(f, norm, p, blk, s, e);
+    density_cut(f, p, blk, s, e);
     return;
   }
-  density_cut(f, norm, p, blk, s, from);
-  density_cut(f, norm, p, blk, to, e);
+  density_cut(f, p, blk, s, from);
+  density_cut(f, p, blk, to, e);
   switch (K) { /* the common widths as constants */
   case 1:
-    density_interior(f, norm, p, blk, from, to, 1);
+    density_interior(f, p, blk, from, to, 1);
     break;
   case 2:
-    density_interior(f, norm, p, blk, from, to, 2);
+    density_interior(f, p, blk, from, to, 2);
     break;
   case 3:
-    density_interior(f, norm, p, blk, from, to, 3);
+    density_interior(f, p, blk, from, to, 3);
     break;
   case 4:
-    density_interior(f, norm, p, blk, from, to, 4);
+    density_interior(f, p, blk, from, to, 4);
     break;
   default: /* wide stencils: particle by particle */
-    density_cut(f, norm, p, blk, from, to);
+    density_cut(f, p, blk, from, to);
   }
 }
 
 /* The ghosts' part of (1), for the few particles whose reach passes the
  * ends of the real particles (every ghost lies outside [x_0, x_{n-1}]). */
-KERNEL_INLINE void density_ghosts(kernel_shape f, double norm,
-                                  const struct particles *p,
+KERNEL_INLINE void density_ghosts(kernel_shape f, const struct particles *p,
                                   struct density_block *blk) {
   const double *x = p->x;
   const int n = p->n, end = p->n + p->nghost;
   for (int i = blk->start; i < blk->end; i++) {
     const int b = i - blk->start;
-    const double reach = p->support * blk->h[b];
+    const double reach = p->support / blk->hinv[b];
     if (x[i] - reach >= x[0] && x[i] + reach <= x[n - 1])
       continue;
     blk->glo = neighbours_first_above(x, n, end, x[i] - reach, blk->glo);
     blk->ghi = neighbours_first_at_least(x, n, end, x[i] + reach, blk->ghi);
-    blk->rho[b] += density_window(f, norm, x, p->m, x[i], blk->hinv[b],
-                                  blk->glo, blk->ghi);
+    blk->sum[b] += density_window(f, x, p->m, x[i], blk->hinv[b], blk->glo,
+                                  blk->ghi);
   }
 }
 
-KERNEL_INLINE void density_of_kernel(kernel_shape f, double norm,
-                                     const struct particles *p,
+KERNEL_INLINE void density_of_kernel(kernel_shape f, const struct particles *p,
                                      struct density_block *blk) {
-  density_offsets(f, norm, p, blk);
+  density_offsets(f, p, blk);
   if (p->nghost > 0)
-    density_ghosts(f, norm, p, blk);
+    density_ghosts(f, p, blk);
 }
 
-/* The sums (1) of a block for its trial h (each kernel gets its own
+/* The sums of (1) of a block for its trial h (each kernel gets its own
  * vectorised loops). */
 static void density_of(const struct particles *p, struct density_block *blk) {
-  const double norm = kernel_info(p->kernel)->norm;
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    density_of_kernel(kernel_quintic_f, norm, p, blk);
+    density_of_kernel(kernel_quintic_f, p, blk);
     break;
   case KERNEL_WENDLAND_C2:
-    density_of_kernel(kernel_wc2_f, norm, p, blk);
+    density_of_kernel(kernel_wc2_f, p, blk);
     break;
   case KERNEL_WENDLAND_C4:
-    density_of_kernel(kernel_wc4_f, norm, p, blk);
+    density_of_kernel(kernel_wc4_f, p, blk);
     break;
   default:
-    density_of_kernel(kernel_cubic_f, norm, p, blk);
+    density_of_kernel(kernel_cubic_f, p, blk);
   }
 }
 
@@ -169,13 +160,9 @@ static void density_set_width(const struct particles *p,
   stencil_room(p->x, p->n, blk->start, blk->end, w, blk->room);
 }
 
-/* Takes the block's trial h (hinv), widening the stencil if it does not
- * cover it. */
-static void density_set_h(const struct particles *p, struct density_block *blk) {
+/* Widens the block's stencil if it does not cover its trial h (hinv). */
+static void density_cover(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
-#pragma omp simd
-  for (int b = 0; b < len; b++)
-    blk->hinv[b] = 1.0 / blk->h[b];
   if (!stencil_room_covers(blk->room, blk->hinv, len, p->support))
     density_set_width(p, blk,
                       stencil_half_width(p->x, p->n, blk->start, blk->end,
@@ -185,7 +172,11 @@ static void density_set_h(const struct particles *p, struct density_block *blk) 
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
  * or once with the h it has. rho_a depends only on h_a (eq. 1 is a
  * gather), so doing the iterations block by block gives the same numbers
- * as that many sweeps over all particles, in one pass through memory. */
+ * as that many sweeps over all particles, in one pass through memory.
+ * (7) is taken as 1/h = rho / (hfac m), with 1 / (hfac m) computed once,
+ * and (1) as (sigma / h) sum_b m_b f(q): no division in the iterations.
+ * The h kept is 1 over the last trial's 1/h, and p->hinv is 1/h of that h
+ * (as everywhere, and as a restart recomputes it). */
 static void density_block_compute(const struct params *par, double hfac,
                                   struct particles *p, int b, int iterations,
                                   int update_h, density_finish_fn finish) {
@@ -195,24 +186,31 @@ static void density_block_compute(const struct params *par, double hfac,
   blk.glo = blk.ghi = p->n;
   density_set_width(p, &blk, p->gather_width[b]);
   const int len = blk.end - blk.start;
-  const double *m = p->m + blk.start;
-  for (int it = 0; it < iterations; it++) {
-    const double *restrict rho = it == 0 ? p->rho + blk.start : blk.rho;
-    const double *restrict h = p->h + blk.start;
-#pragma omp simd
-    for (int k = 0; k < len; k++) /* (7), ndim = 1 */
-      blk.h[k] = update_h ? hfac * m[k] / rho[k] : h[k];
-    density_set_h(p, &blk);
-    density_of(p, &blk);
-  }
+  const double norm = kernel_info(p->kernel)->norm;
+  const double *restrict m = p->m + blk.start;
   double *restrict h = p->h + blk.start, *restrict rho = p->rho + blk.start;
-  double *restrict hinv = p->hinv + blk.start, *restrict omega = p->omega + blk.start;
+  double *restrict hinv = blk.hinv, *restrict sum = blk.sum;
+  double inv_hfac_m[STENCIL_BLOCK]; /* 1 / (hfac m) of (7) */
 #pragma omp simd
   for (int k = 0; k < len; k++) {
-    h[k] = blk.h[k];
-    rho[k] = blk.rho[k];
-    hinv[k] = blk.hinv[k];
-    omega[k] = 1.0; /* the spec's scheme: no grad-h term */
+    inv_hfac_m[k] = update_h ? 1.0 / (hfac * m[k]) : 0.0;
+    hinv[k] = update_h ? rho[k] * inv_hfac_m[k] : 1.0 / h[k];
+  }
+  for (int it = 0; it < iterations; it++) {
+    if (it > 0) {
+#pragma omp simd
+      for (int k = 0; k < len; k++) /* (7) from the last iteration's (1) */
+        hinv[k] = norm * hinv[k] * sum[k] * inv_hfac_m[k];
+    }
+    density_cover(p, &blk);
+    density_of(p, &blk);
+  }
+  double *restrict hinv_out = p->hinv + blk.start;
+#pragma omp simd
+  for (int k = 0; k < len; k++) {
+    rho[k] = norm * hinv[k] * sum[k]; /* (1) */
+    h[k] = update_h ? 1.0 / hinv[k] : h[k];
+    hinv_out[k] = update_h ? 1.0 / h[k] : hinv[k]; /* 1/h of the h kept */
   }
   /* the smallest width for the final h (the pair loop's input and the
    * next call's first guess); blk.width covers it */

@@ -12,15 +12,16 @@
 #include <math.h>
 
 /* What the pair loop needs of particles [start, end) once their rho and h
- * are known: P and cs, the spec's constant alpha (eqs. 8-9) unless a
- * switch evolves it, and the factors 1/rho, P/(Omega rho^2). */
+ * are known: P and cs, and the factors 1/rho, P/(Omega rho^2). */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
   eos_compute_range(par, p, start, end);
-  if (par->avswitch == AVSWITCH_NONE)
-    for (int i = start; i < end; i++)
-      p->alpha[i] = par->alpha;
   force_prepare(p, par->gradh, start, end);
+}
+
+void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
+  for (int i = 0; i < p->n; i++)
+    p->alpha[i] = par->alpha;
 }
 
 int derivs(const struct params *par, const struct problem *prob,

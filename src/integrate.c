@@ -6,23 +6,24 @@
 #include <math.h>
 
 /* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)), as
- * min(min h / vsig, sqrt(min h / |a|)): the same number for a healthy
- * state, since sqrt is correctly rounded and so never decreasing, with one
- * square root in all. A NaN h / vsig or h / |a| is passed over on its own,
- * as fmin would. */
+ * 1 / max(vsig / h) and sqrt(1 / max(|a| / h)) with 1/h from the density
+ * step: no division per particle, and one square root in all. A NaN rate
+ * is passed over on its own, as fmax would (the health check finds it). */
 static double timestep_range(const struct particles *p, int start, int end) {
-  const double *restrict h = p->h, *restrict vsig = p->vsig, *restrict a = p->a;
+  const double *restrict hinv = p->hinv, *restrict vsig = p->vsig;
+  const double *restrict a = p->a;
   const int *restrict type = p->type;
-  double dt_signal = HUGE_VAL, dt_force2 = HUGE_VAL;
-#pragma omp simd reduction(min : dt_signal, dt_force2)
+  double rate_signal = 0.0, rate_force2 = 0.0; /* max vsig/h, max |a|/h */
+#pragma omp simd reduction(max : rate_signal, rate_force2)
   for (int i = start; i < end; i++) {
-    const double signal = h[i] / vsig[i];
-    const double force2 = h[i] / fabs(a[i]); /* +inf for a = 0: no limit */
+    const double signal = vsig[i] * hinv[i];
+    const double force2 = fabs(a[i]) * hinv[i];
     const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
-    dt_signal = gas > 0.0 && signal < dt_signal ? signal : dt_signal;
-    dt_force2 = gas > 0.0 && force2 < dt_force2 ? force2 : dt_force2;
+    rate_signal = gas > 0.0 && signal > rate_signal ? signal : rate_signal;
+    rate_force2 = gas > 0.0 && force2 > rate_force2 ? force2 : rate_force2;
   }
-  const double dt_force = dt_force2 < HUGE_VAL ? sqrt(dt_force2) : HUGE_VAL;
+  const double dt_signal = rate_signal > 0.0 ? 1.0 / rate_signal : HUGE_VAL;
+  const double dt_force = rate_force2 > 0.0 ? sqrt(1.0 / rate_force2) : HUGE_VAL;
   return dt_force < dt_signal ? dt_force : dt_signal;
 }
 

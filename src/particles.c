@@ -123,6 +123,11 @@ int particles_sort(struct particles *p) {
   return moved;
 }
 
+void particles_set_hinv(struct particles *p) {
+  for (int i = 0; i < p->n; i++)
+    p->hinv[i] = 1.0 / p->h[i];
+}
+
 double particles_max_h(const struct particles *p) {
   double hmax = 0.0;
   for (int i = 0; i < p->n; i++)

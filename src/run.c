@@ -503,6 +503,9 @@ static int resume(struct run_state *r, const char *snapshot) {
     return -1;
   printf(" restart: %s at t = %.17g, step %ld, n = %d\n", snapshot, r->t,
          r->step, r->p.n);
+  particles_set_hinv(&r->p); /* for the first timestep */
+  if (r->par->avswitch == AVSWITCH_NONE)
+    derivs_set_constant_alpha(r->par, &r->p);
   r->next_snapshot = index + 1;
   if (make_writable_outdir(r->par) != 0 ||
       write_text_atomically(r->par->outdir, "params.used", write_params_used,

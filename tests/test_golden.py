@@ -15,7 +15,15 @@ superset). Against the build before, Sod at t = 0.05 differs by <= 1.4e-6
 (relative) in x, v, rho, u, P (the dt sequence differs by < 1 %), the same
 number of steps. As the sums no longer reduce across vector lanes, these
 digests hold for any vector width (checked: -O2 with SSE2 and with
--march=native, AVX-512)."""
+-march=native, AVX-512).
+Both changed again when the density loop stopped dividing (performance
+issue, session 3): 1/h = rho / (hfac m) with 1/(hfac m) computed once,
+(1) as (sigma/h) sum m f(q), the cubic as 1/4 (2-q)^3 - (1-q)^3 and its
+slope as 3 (1-q)^2 - 3/4 (2-q)^2 (no select between pieces), and the
+timestep as 1 / max(vsig / h). Against the build before, Sod at t = 0.2
+differs by <= 5e-13 (relative to each field's largest value) in x, v,
+rho, u, h, P, in the same 1027 steps; ARCH= and -march=native builds
+still give the same digests."""
 import hashlib
 import os
 import subprocess
@@ -32,9 +40,9 @@ FIELDS = ("x", "v", "h", "rho", "u", "P", "a", "dudt")
 
 GOLDEN = {
     ("sod.in", "tmax=0.05"):
-        "56e41799036a2c41e0190e444153fdaf9a5ac257cc6b401c51e65f461a3d58ae",
+        "647a7bbee934f944787f072b9bab6f8f872bf4dbf4fc6586fa618f0207f426c1",
     ("wave_visc.in", "tmax=0.5"):
-        "a51c7579ddd2a4419b179cdd00dabc2628e3ccaccb6402be63d7e4d954ac4689",
+        "4a61b8dc092d1896f49732538f0edb75b8bfbe4a255115764d515406566a914b",
 }
 
 

@@ -13,6 +13,11 @@
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p);
 
+/* The spec's constant alpha (eqs. 8-9) on every real particle, when no
+ * switch evolves it: the set-up puts it there, and a restart calls this
+ * (the parameter may have been changed since the snapshot). */
+void derivs_set_constant_alpha(const struct params *par, struct particles *p);
+
 /* The first real particle whose x, h, rho, P, u or a is non-finite, or
  * whose h, rho or P is not positive. */
 struct derivs_failure {

@@ -47,18 +47,16 @@ const struct kernel_info *kernel_info(int kind);
 
 static inline double kernel_clamp(double t) { return t > 0.0 ? t : 0.0; }
 
+/* The cubic as its two clamped pieces, 1/4 (2 - q)^3 - (1 - q)^3 (which
+ * is 1 - 3/2 q^2 + 3/4 q^3 for q < 1): no select between the pieces. */
 static inline double kernel_cubic_f(double q) {
-  const double t = kernel_clamp(2.0 - q);
-  const double inner = 1.0 - q * q * (1.5 - 0.75 * q);
-  const double outer = 0.25 * t * t * t;
-  return q < 1.0 ? inner : outer;
+  const double t2 = kernel_clamp(2.0 - q), t1 = kernel_clamp(1.0 - q);
+  return 0.25 * t2 * (t2 * t2) - t1 * (t1 * t1);
 }
 
-static inline double kernel_cubic_df(double q) {
-  const double t = kernel_clamp(2.0 - q);
-  const double inner = q * (2.25 * q - 3.0);
-  const double outer = -0.75 * t * t;
-  return q < 1.0 ? inner : outer;
+static inline double kernel_cubic_df(double q) { /* -3/4 t2^2 + 3 t1^2 */
+  const double t2 = kernel_clamp(2.0 - q), t1 = kernel_clamp(1.0 - q);
+  return 3.0 * (t1 * t1) - 0.75 * (t2 * t2);
 }
 
 static inline double kernel_quintic_f(double q) {

@@ -31,7 +31,7 @@ struct particles {
   double *hinv;     /* per-particle factors of the pair loop: 1/h (from */
   double *Prho2;    /* the density step), P/(Omega rho^2) and 1/rho (force */
   double *rhoinv;   /* prepare), so that the pair loop divides nowhere */
-  double *omega; /* grad-h term Omega (1 for the spec's scheme) */
+  double *omega; /* grad-h term Omega (set by the gradh solver only) */
   double *alpha;   /* viscosity alpha of each particle (eqs. 8-9) */
   double *dalpha;  /* its time derivative (avswitch = mm97) */
   double *dalpha0; /* ... of the last step, leapfrog */
@@ -60,6 +60,10 @@ void particles_copy(struct particles *p, int dst, int src);
 /* Sorts the real particles by x (insertion sort: O(n) when nearly sorted,
  * as they are between steps). Returns how many particles moved. */
 int particles_sort(struct particles *p);
+
+/* hinv = 1/h for the real particles (after reading a snapshot, which
+ * stores h only). */
+void particles_set_hinv(struct particles *p);
 
 /* The largest h of the real particles. */
 double particles_max_h(const struct particles *p);
