@@ -191,10 +191,16 @@ static void density_block_compute(const struct params *par, double hfac,
   double *restrict h = p->h + blk.start, *restrict rho = p->rho + blk.start;
   double *restrict hinv = blk.hinv, *restrict sum = blk.sum;
   double inv_hfac_m[STENCIL_BLOCK]; /* 1 / (hfac m) of (7) */
+  if (update_h) {
 #pragma omp simd
-  for (int k = 0; k < len; k++) {
-    inv_hfac_m[k] = update_h ? 1.0 / (hfac * m[k]) : 0.0;
-    hinv[k] = update_h ? rho[k] * inv_hfac_m[k] : 1.0 / h[k];
+    for (int k = 0; k < len; k++) {
+      inv_hfac_m[k] = 1.0 / (hfac * m[k]);
+      hinv[k] = rho[k] * inv_hfac_m[k];
+    }
+  } else {
+#pragma omp simd
+    for (int k = 0; k < len; k++)
+      hinv[k] = 1.0 / h[k];
   }
   for (int it = 0; it < iterations; it++) {
     if (it > 0) {
@@ -207,10 +213,18 @@ static void density_block_compute(const struct params *par, double hfac,
   }
   double *restrict hinv_out = p->hinv + blk.start;
 #pragma omp simd
-  for (int k = 0; k < len; k++) {
+  for (int k = 0; k < len; k++)
     rho[k] = norm * hinv[k] * sum[k]; /* (1) */
-    h[k] = update_h ? 1.0 / hinv[k] : h[k];
-    hinv_out[k] = update_h ? 1.0 / h[k] : hinv[k]; /* 1/h of the h kept */
+  if (update_h) {
+#pragma omp simd
+    for (int k = 0; k < len; k++) {
+      h[k] = 1.0 / hinv[k];
+      hinv_out[k] = 1.0 / h[k]; /* 1/h of the h kept */
+    }
+  } else {
+#pragma omp simd
+    for (int k = 0; k < len; k++)
+      hinv_out[k] = hinv[k];
   }
   /* the smallest width for the final h (the pair loop's input and the
    * next call's first guess); blk.width covers it */

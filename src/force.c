@@ -89,7 +89,8 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   return t;
 }
 
-/* One block's sums, per particle. */
+/* One block's sums, per particle: set by the stencil loops (force_offsets
+ * takes each particle once), then added to by the ghost pairs. */
 struct force_block {
   int start, end;
   double a[STENCIL_BLOCK];
@@ -141,8 +142,9 @@ KERNEL_INLINE void force_stencil(kernel_slope df,
   }
 }
 
-/* Block particles [from, to), whose stencils lie inside [0, n): one loop
- * vectorised across particles (with K a constant, the stencil unrolls). */
+/* Sets the sums of block particles [from, to), whose stencils lie inside
+ * [0, n): one loop vectorised across particles (with K a constant, the
+ * stencil unrolls). */
 KERNEL_INLINE void force_interior(kernel_slope df,
                                   const struct force_constants *c,
                                   const struct particles *p,
@@ -154,7 +156,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++) {
-    struct pair_terms sum = {a[i - s], dudt[i - s], divv[i - s], vsig[i - s]};
+    struct pair_terms sum = {0.0, 0.0, 0.0, f.cs[i]}; /* v_sig >= cs */
     force_stencil(df, c, f, i, -K, K, &sum);
     a[i - s] = sum.a;
     dudt[i - s] = sum.dudt;
@@ -163,11 +165,11 @@ KERNEL_INLINE void force_interior(kernel_slope df,
   }
 }
 
-/* Particles [lo, hi) of the block one by one: the pair terms only for the
- * pairs that interact (q < support for h_i or h_j) among [i - K, i + K]
- * within [0, n), in order of increasing k; the others would add exact
- * zeros. For the particles near the ends, and for wide stencils (a
- * particle with a far larger h than its neighbours). */
+/* Sets the sums of particles [lo, hi) of the block one by one: the pair
+ * terms only for the pairs that interact (q < support for h_i or h_j)
+ * among [i - K, i + K] within [0, n), in order of increasing k; the
+ * others would add exact zeros. For the particles near the ends, and for
+ * wide stencils (a particle with a far larger h than its neighbours). */
 KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
                              const struct particles *p, int K,
                              struct force_block *blk, int lo, int hi) {
@@ -175,7 +177,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
   const int n = p->n;
   for (int i = lo; i < hi; i++) {
     const int b = i - blk->start;
-    struct pair_terms sum = force_block_get(blk, b);
+    struct pair_terms sum = {0.0, 0.0, 0.0, f.cs[i]}; /* v_sig >= cs */
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
       /* q as force_pair computes it (keep the two the same: the skipped
@@ -331,13 +333,6 @@ static void force_block_compute(const struct params *par, struct particles *p,
   struct force_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
-  const int len = blk.end - blk.start;
-  const double *restrict cs = p->cs + blk.start;
-#pragma omp simd
-  for (int k = 0; k < len; k++) {
-    blk.a[k] = blk.dudt[k] = blk.divv[k] = 0.0;
-    blk.vsig[k] = cs[k];
-  }
   force_of(par, p, p->pair_width[b], &blk);
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
