@@ -7,6 +7,7 @@
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
+#include "sph/stencil.h"
 
 #include <float.h>
 #include <math.h>
@@ -17,6 +18,8 @@ static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
   eos_compute_range(par, p, start, end);
   force_prepare(p, par->gradh, start, end);
+  p->state_healthy[start / STENCIL_BLOCK] =
+      derivs_state_healthy(par, p, start, end);
 }
 
 void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
@@ -61,22 +64,33 @@ static int must_be_positive(const struct params *par, int k) {
   return positive[k];
 }
 
-int derivs_healthy(const struct params *par, const struct particles *p,
-                   int start, int end) {
-  const double floor_u = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
+int derivs_state_healthy(const struct params *par, const struct particles *p,
+                         int start, int end) {
+  const double floor_P = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
   const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
-  const double *restrict u = p->u, *restrict P = p->P, *restrict cs = p->cs;
-  const double *restrict a = p->a;
+  const double *restrict P = p->P, *restrict cs = p->cs;
   double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
     /* inf or NaN if any is; a NaN fails every comparison */
-    const double sum = x[i] + h[i] + rho[i] + u[i] + P[i] + cs[i] + a[i];
+    const double sum = x[i] + h[i] + rho[i] + P[i] + cs[i];
     const double low = h[i] < rho[i] ? h[i] : rho[i];
-    const double lowest = low < cs[i] ? low : cs[i];     /* must be > 0 */
-    const double floored = u[i] < P[i] ? u[i] : P[i];   /* must be > floor */
+    const double lowest = low < cs[i] ? low : cs[i]; /* must be > 0 */
     const double ok =
-        fabs(sum) <= DBL_MAX && lowest > 0.0 && floored > floor_u ? 1.0 : 0.0;
+        fabs(sum) <= DBL_MAX && lowest > 0.0 && P[i] > floor_P ? 1.0 : 0.0;
+    healthy = ok < healthy ? ok : healthy;
+  }
+  return healthy > 0.0;
+}
+
+int derivs_step_healthy(const struct params *par, const struct particles *p,
+                        int start, int end) {
+  const double floor_u = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
+  const double *restrict u = p->u, *restrict a = p->a;
+  double healthy = 1.0;
+#pragma omp simd reduction(min : healthy)
+  for (int i = start; i < end; i++) {
+    const double ok = fabs(u[i] + a[i]) <= DBL_MAX && u[i] > floor_u ? 1.0 : 0.0;
     healthy = ok < healthy ? ok : healthy;
   }
   return healthy > 0.0;
@@ -88,9 +102,11 @@ static int all_healthy(const struct params *par, const struct particles *p) {
   int healthy = 1;
 #pragma omp parallel for schedule(static) reduction(&& : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
-  for (int start = 0; start < n; start += chunk)
-    healthy = derivs_healthy(par, p, start, start + chunk < n ? start + chunk : n) &&
-              healthy;
+  for (int start = 0; start < n; start += chunk) {
+    const int end = start + chunk < n ? start + chunk : n;
+    healthy = derivs_state_healthy(par, p, start, end) &&
+              derivs_step_healthy(par, p, start, end) && healthy;
+  }
   return healthy;
 }
 

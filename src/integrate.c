@@ -2,6 +2,7 @@
 #include "sph/parallel.h"
 
 #include "sph/derivs.h"
+#include "sph/stencil.h"
 
 #include <math.h>
 
@@ -29,8 +30,17 @@ static double timestep_range(const struct particles *p, int start, int end) {
 
 /* The end-of-step passes go block by block, so that each block is read
  * from memory once (a minimum is the same in any order: bitwise the same
- * on any number of threads). */
-enum { END_BLOCK = 2048 };
+ * on any number of threads). A block is whole stencil blocks. */
+enum { END_BLOCK = 8 * STENCIL_BLOCK };
+
+/* The health of the state of particles [start, end), as derivs found it
+ * (start is a multiple of STENCIL_BLOCK). */
+static int state_healthy(const struct particles *p, int start, int end) {
+  int healthy = 1;
+  for (int b = start / STENCIL_BLOCK; b < stencil_blocks(end); b++)
+    healthy = healthy && p->state_healthy[b];
+  return healthy;
+}
 
 static int end_blocks(int n) { return (n + END_BLOCK - 1) / END_BLOCK; }
 static int end_block_stop(int n, int b) {
@@ -152,7 +162,8 @@ static struct step_checks integrate_finish(const struct params *par,
       switch_cd10(par, p, dt, start, end);
     const double dt_b = timestep_range(p, start, end);
     dt_min = dt_b < dt_min ? dt_b : dt_min;
-    healthy = derivs_healthy(par, p, start, end) && healthy;
+    healthy = derivs_step_healthy(par, p, start, end) &&
+              state_healthy(p, start, end) && healthy;
   }
   const struct step_checks c = {par->ccour * dt_min, healthy};
   return c;

@@ -51,6 +51,7 @@ int particles_alloc(struct particles *p, int capacity) {
   const size_t nblocks = (size_t)stencil_blocks(capacity) + 1; /* never 0 */
   ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
+  ok &= (p->state_healthy = calloc(nblocks, sizeof(int))) != NULL;
   if (!ok) {
     particles_free(p);
     return -1;
@@ -69,7 +70,8 @@ void particles_free(struct particles *p) {
   }
   free(p->gather_width);
   free(p->pair_width);
-  p->gather_width = p->pair_width = NULL;
+  free(p->state_healthy);
+  p->gather_width = p->pair_width = p->state_healthy = NULL;
 }
 
 void particles_copy(struct particles *p, int dst, int src) {

@@ -29,9 +29,14 @@ struct derivs_failure {
 struct derivs_failure derivs_check(const struct params *par,
                                    const struct particles *p);
 
-/* 1 if derivs_check() would find no failure among particles [start, end)
- * (the fast test: one vectorised pass, on the calling thread). */
-int derivs_healthy(const struct params *par, const struct particles *p,
-                   int start, int end);
+/* The fast test of particles [start, end), on the calling thread, in two
+ * vectorised parts, each done while its quantities are in cache: the
+ * state derivs makes (x, h, rho, P, cs; derivs records it per block in
+ * p->state_healthy), and u and a after the corrector. derivs_check()
+ * finds no failure among them iff both return 1. */
+int derivs_state_healthy(const struct params *par, const struct particles *p,
+                         int start, int end);
+int derivs_step_healthy(const struct params *par, const struct particles *p,
+                        int start, int end);
 
 #endif

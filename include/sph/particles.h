@@ -48,6 +48,9 @@ struct particles {
    * from step to step as the next guess) and of its pair loop. */
   int *gather_width;
   int *pair_width;
+  /* Per block: 1 if its x, h, rho, P and cs passed the fast health check
+   * (derivs_state_healthy, done by derivs as it makes them). */
+  int *state_healthy;
 };
 
 /* Allocates every array for capacity particles, zeroed. Returns 0 or -1. */
