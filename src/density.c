@@ -169,6 +169,26 @@ static void density_cover(const struct particles *p, struct density_block *blk) 
                                          blk->hinv, p->support, blk->width));
 }
 
+/* The smallest width that covers the block for the 1/h kept (the pair
+ * loop's input and the next call's first guess). The width of the last
+ * iteration covers its trial h, which the h kept may differ from in the
+ * last bit: checked again with the room already measured. */
+static int density_kept_width(const struct particles *p,
+                              struct density_block *blk,
+                              const double *hinv_kept) {
+  const int len = blk->end - blk->start;
+  if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
+    return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv_kept,
+                              p->support, blk->width);
+  if (blk->width == 0)
+    return 0;
+  stencil_room(p->x, p->n, blk->start, blk->end, blk->width - 1, blk->room);
+  if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
+    return blk->width;
+  return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv_kept,
+                            p->support, blk->width - 1);
+}
+
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
  * or once with the h it has. rho_a depends only on h_a (eq. 1 is a
  * gather), so doing the iterations block by block gives the same numbers
@@ -226,15 +246,7 @@ static void density_block_compute(const struct params *par, double hfac,
     for (int k = 0; k < len; k++)
       hinv_out[k] = hinv[k];
   }
-  /* the smallest width for the final h (the pair loop's input and the
-   * next call's first guess); blk.width covers it */
-  if (blk.width > 0) {
-    stencil_room(p->x, p->n, blk.start, blk.end, blk.width - 1, blk.room);
-    if (stencil_room_covers(blk.room, blk.hinv, len, p->support))
-      blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.hinv,
-                                     p->support, blk.width - 1);
-  }
-  p->gather_width[b] = blk.width;
+  p->gather_width[b] = density_kept_width(p, &blk, hinv_out);
   if (finish)
     finish(par, p, blk.start, blk.end);
 }
