@@ -208,8 +208,10 @@ static void density_block_compute(const struct params *par, double hfac,
   const int len = blk.end - blk.start;
   const double norm = kernel_info(p->kernel)->norm;
   const double *restrict m = p->m + blk.start;
-  double *restrict h = p->h + blk.start, *restrict rho = p->rho + blk.start;
-  double *restrict hinv = blk.hinv, *restrict sum = blk.sum;
+  /* not restrict: density_of and finish reach the same arrays through p
+   * and &blk */
+  double *h = p->h + blk.start, *rho = p->rho + blk.start;
+  double *hinv = blk.hinv, *sum = blk.sum;
   double inv_hfac_m[STENCIL_BLOCK]; /* 1 / (hfac m) of (7) */
   if (update_h) {
 #pragma omp simd
@@ -223,7 +225,7 @@ static void density_block_compute(const struct params *par, double hfac,
       hinv[k] = 1.0 / h[k];
   }
   for (int it = 0; it < iterations; it++) {
-    if (it > 0) {
+    if (it > 0 && update_h) {
 #pragma omp simd
       for (int k = 0; k < len; k++) /* (7) from the last iteration's (1) */
         hinv[k] = norm * hinv[k] * sum[k] * inv_hfac_m[k];
@@ -231,7 +233,7 @@ static void density_block_compute(const struct params *par, double hfac,
     density_cover(p, &blk);
     density_of(p, &blk);
   }
-  double *restrict hinv_out = p->hinv + blk.start;
+  double *hinv_out = p->hinv + blk.start;
 #pragma omp simd
   for (int k = 0; k < len; k++)
     rho[k] = norm * hinv[k] * sum[k]; /* (1) */

@@ -17,7 +17,7 @@ static const struct {
 };
 enum { NCOLUMNS = sizeof COLUMNS / sizeof COLUMNS[0] };
 
-/* Sums over fixed blocks of particles, each a vectorised sum, then the
+/* Sums over fixed blocks of particles, each summed in order, then the
  * blocks in order: the same rounding on any number of threads. */
 enum { DIAG_BLOCK = 4096 };
 
@@ -27,17 +27,13 @@ struct diag_sums {
 
 static struct diag_sums block_sums(const struct particles *p, int start,
                                    int end) {
-  const double *restrict m = p->m, *restrict v = p->v, *restrict u = p->u;
-  const double *restrict rho = p->rho;
-  double ekin = 0.0, etherm = 0.0, px = 0.0, rhomax = 0.0;
-#pragma omp simd reduction(+ : ekin, etherm, px) reduction(max : rhomax)
+  struct diag_sums s = {0.0, 0.0, 0.0, 0.0};
   for (int i = start; i < end; i++) {
-    ekin += 0.5 * m[i] * v[i] * v[i];
-    etherm += m[i] * u[i];
-    px += m[i] * v[i];
-    rhomax = rho[i] > rhomax ? rho[i] : rhomax;
+    s.ekin += 0.5 * p->m[i] * p->v[i] * p->v[i];
+    s.etherm += p->m[i] * p->u[i];
+    s.px += p->m[i] * p->v[i];
+    s.rhomax = p->rho[i] > s.rhomax ? p->rho[i] : s.rhomax;
   }
-  const struct diag_sums s = {ekin, etherm, px, rhomax};
   return s;
 }
 

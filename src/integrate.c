@@ -35,7 +35,8 @@ enum { END_BLOCK = 8 * STENCIL_BLOCK };
 
 /* The health of the state of particles [start, end), as derivs found it
  * (start is a multiple of STENCIL_BLOCK). */
-static int state_healthy(const struct particles *p, int start, int end) {
+static int blocks_state_healthy(const struct particles *p, int start,
+                                int end) {
   int healthy = 1;
   for (int b = start / STENCIL_BLOCK; b < stencil_blocks(end); b++)
     healthy = healthy && p->state_healthy[b];
@@ -163,7 +164,7 @@ static struct step_checks integrate_finish(const struct params *par,
     const double dt_b = timestep_range(p, start, end);
     dt_min = dt_b < dt_min ? dt_b : dt_min;
     healthy = derivs_step_healthy(par, p, start, end) &&
-              state_healthy(p, start, end) && healthy;
+              blocks_state_healthy(p, start, end) && healthy;
   }
   const struct step_checks c = {par->ccour * dt_min, healthy};
   return c;

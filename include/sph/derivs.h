@@ -18,8 +18,8 @@ int derivs(const struct params *par, const struct problem *prob,
  * (the parameter may have been changed since the snapshot). */
 void derivs_set_constant_alpha(const struct params *par, struct particles *p);
 
-/* The first real particle whose x, h, rho, P, u or a is non-finite, or
- * whose h, rho or P is not positive. */
+/* The first real particle whose x, h, rho, u, P, cs or a is non-finite,
+ * or whose h, rho or cs is not positive (nor u or P, if adiabatic). */
 struct derivs_failure {
   int index;            /* slot in the arrays, -1 if none */
   int id;               /* the particle's id */
