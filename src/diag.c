@@ -17,22 +17,46 @@ static const struct {
 };
 enum { NCOLUMNS = sizeof COLUMNS / sizeof COLUMNS[0] };
 
-/* Sums over fixed blocks of particles, each summed in order, then the
- * blocks in order: the same rounding on any number of threads. */
-enum { DIAG_BLOCK = 4096 };
+/* Sums over fixed blocks of particles, then the blocks in order. Within a
+ * block, particle i goes to lane (i - start) % DIAG_LANES, each lane sums
+ * in order and the lanes are added in order: the same rounding on any
+ * number of threads and for any vector width (the lanes are in the
+ * source, not chosen by the compiler), and a loop that vectorises. */
+enum { DIAG_BLOCK = 4096, DIAG_LANES = 8 };
 
 struct diag_sums {
   double ekin, etherm, px, rhomax;
 };
 
+static inline void lane_add(const double *restrict m, const double *restrict v,
+                            const double *restrict u, const double *restrict rho,
+                            int i, int l, double *restrict ekin,
+                            double *restrict etherm, double *restrict px,
+                            double *restrict rhomax) {
+  ekin[l] += 0.5 * m[i] * v[i] * v[i];
+  etherm[l] += m[i] * u[i];
+  px[l] += m[i] * v[i];
+  rhomax[l] = rho[i] > rhomax[l] ? rho[i] : rhomax[l];
+}
+
 static struct diag_sums block_sums(const struct particles *p, int start,
                                    int end) {
+  const double *restrict m = p->m, *restrict v = p->v, *restrict u = p->u;
+  const double *restrict rho = p->rho;
+  double ekin[DIAG_LANES] = {0.0}, etherm[DIAG_LANES] = {0.0};
+  double px[DIAG_LANES] = {0.0}, rhomax[DIAG_LANES] = {0.0};
+  const int whole = start + (end - start) / DIAG_LANES * DIAG_LANES;
+  for (int first = start; first < whole; first += DIAG_LANES)
+    for (int l = 0; l < DIAG_LANES; l++) /* a constant count: vectorises */
+      lane_add(m, v, u, rho, first + l, l, ekin, etherm, px, rhomax);
+  for (int i = whole; i < end; i++) /* the last few, into the first lanes */
+    lane_add(m, v, u, rho, i, i - whole, ekin, etherm, px, rhomax);
   struct diag_sums s = {0.0, 0.0, 0.0, 0.0};
-  for (int i = start; i < end; i++) {
-    s.ekin += 0.5 * p->m[i] * p->v[i] * p->v[i];
-    s.etherm += p->m[i] * p->u[i];
-    s.px += p->m[i] * p->v[i];
-    s.rhomax = p->rho[i] > s.rhomax ? p->rho[i] : s.rhomax;
+  for (int l = 0; l < DIAG_LANES; l++) {
+    s.ekin += ekin[l];
+    s.etherm += etherm[l];
+    s.px += px[l];
+    s.rhomax = rhomax[l] > s.rhomax ? rhomax[l] : s.rhomax;
   }
   return s;
 }

@@ -17,11 +17,13 @@ static double timestep_range(const struct particles *p, int start, int end) {
   double rate_signal = 0.0, rate_force2 = 0.0; /* max vsig/h, max |a|/h */
 #pragma omp simd reduction(max : rate_signal, rate_force2)
   for (int i = start; i < end; i++) {
-    const double signal = vsig[i] * hinv[i];
-    const double force2 = fabs(a[i]) * hinv[i];
+    /* 0 (or NaN) for a boundary particle: never above a rate >= 0. A
+     * product, not a condition, so that the loop vectorises. */
     const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
-    rate_signal = gas > 0.0 && signal > rate_signal ? signal : rate_signal;
-    rate_force2 = gas > 0.0 && force2 > rate_force2 ? force2 : rate_force2;
+    const double signal = gas * vsig[i] * hinv[i];
+    const double force2 = gas * fabs(a[i]) * hinv[i];
+    rate_signal = signal > rate_signal ? signal : rate_signal;
+    rate_force2 = force2 > rate_force2 ? force2 : rate_force2;
   }
   const double dt_signal = rate_signal > 0.0 ? 1.0 / rate_signal : HUGE_VAL;
   const double dt_force = rate_force2 > 0.0 ? sqrt(1.0 / rate_force2) : HUGE_VAL;
