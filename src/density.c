@@ -34,14 +34,15 @@ struct density_block {
 };
 
 /* rho_i = (sigma / h_i) sum_{k=lo..hi} m_{i+k} f(|x_i - x_{i+k}| / h_i)
- * (1): the sum, in order of increasing k. */
+ * (1): the sum, in order of increasing k. The self term (k = 0, q = 0) is
+ * m_i f(0), a constant the compiler folds. */
 KERNEL_INLINE double density_stencil(kernel_shape f, const double *restrict x,
                                      const double *restrict m, int i,
                                      double hinv, int lo, int hi) {
   double sum = 0.0;
 #pragma GCC unroll 16 /* in full for constant lo, hi: see density_interior */
   for (int k = lo; k <= hi; k++)
-    sum += m[i + k] * f(fabs(x[i] - x[i + k]) * hinv);
+    sum += k == 0 ? m[i] * f(0.0) : m[i + k] * f(fabs(x[i] - x[i + k]) * hinv);
   return sum;
 }
 
