@@ -13,12 +13,11 @@
 #include <math.h>
 
 /* What the pair loop needs of particles [start, end) once their rho and h
- * are known: P and cs, and the factors 1/rho, P/(Omega rho^2); then the
- * health check of the state, into p->state_healthy. */
+ * are known: P and cs; then the health check of the state, into
+ * p->state_healthy. */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
   eos_compute_range(par, p, start, end);
-  force_prepare(p, par->gradh, start, end);
   p->state_healthy[start / STENCIL_BLOCK] =
       derivs_state_healthy(par, p, start, end);
 }

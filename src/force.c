@@ -7,22 +7,6 @@
 
 #include <math.h>
 
-void force_prepare(struct particles *p, int gradh, int start, int end) {
-  const double *restrict rho = p->rho, *restrict P = p->P;
-  const double *restrict omega = p->omega;
-  double *restrict rhoinv = p->rhoinv, *restrict Prho2 = p->Prho2;
-#pragma omp simd
-  for (int j = start; j < end; j++) {
-    rhoinv[j] = 1.0 / rho[j];
-    Prho2[j] = P[j] * rhoinv[j] * rhoinv[j];
-  }
-  if (!gradh)
-    return; /* Omega = 1 exactly in the spec's scheme */
-#pragma omp simd
-  for (int j = start; j < end; j++)
-    Prho2[j] /= omega[j]; /* P / (Omega rho^2) */
-}
-
 typedef double (*kernel_slope)(double q);
 
 /* What the pair loop reads that is the same for every pair. */
@@ -31,16 +15,45 @@ struct force_constants {
   double support; /* its support in units of h */
   double beta;    /* viscosity beta, eq. (9) */
   double beta_dt; /* beta' = max(beta, 2) of the timestep's signal speed */
+  int gradh;      /* 1: P / (Omega rho^2), else Omega = 1 */
 };
 
-/* The particle arrays the pair loop reads. */
+/* One particle as the pair terms see it: its state, and the products of
+ * it that every pair would otherwise compute again. */
+struct force_particle {
+  double x, v, m, hinv;
+  double dw_norm;     /* sigma / h^2: dW/dr = dw_norm f'(q) */
+  double alpha_cs;    /* alpha cs of eq. (9) */
+  double Prho2;       /* P / (Omega rho^2), eqs. (2) and (10) */
+  double half_rhoinv; /* 1 / (2 rho), the factor of q / rho^2 in eq. (8) */
+};
+
+/* The particle arrays that force_particle_of reads. */
 struct force_arrays {
-  const double *x, *v, *m, *hinv, *cs, *Prho2, *rhoinv, *alpha;
+  const double *x, *v, *m, *hinv, *rho, *P, *cs, *alpha, *omega;
 };
 
 static struct force_arrays force_arrays_of(const struct particles *p) {
-  const struct force_arrays f = {p->x,     p->v,     p->m,     p->hinv,
-                                 p->cs,    p->Prho2, p->rhoinv, p->alpha};
+  const struct force_arrays f = {p->x,   p->v, p->m,  p->hinv,    p->rho,
+                                 p->P,   p->cs, p->alpha, p->omega};
+  return f;
+}
+
+KERNEL_INLINE struct force_particle
+force_particle_of(const struct force_constants *c, const struct force_arrays *a,
+                  int j) {
+  const double rhoinv = 1.0 / a->rho[j];
+  struct force_particle f;
+  f.x = a->x[j];
+  f.v = a->v[j];
+  f.m = a->m[j];
+  f.hinv = a->hinv[j];
+  f.dw_norm = c->norm * a->hinv[j] * a->hinv[j];
+  f.alpha_cs = a->alpha[j] * a->cs[j];
+  f.Prho2 = a->P[j] * rhoinv * rhoinv;
+  if (c->gradh)
+    f.Prho2 /= a->omega[j]; /* Omega = 1 exactly in the spec's scheme */
+  f.half_rhoinv = 0.5 * rhoinv;
   return f;
 }
 
@@ -49,44 +62,45 @@ struct pair_terms {
   double a;    /* eq. (2) */
   double dudt; /* eq. (10) */
   double divv; /* m_b v_ab . grad_a W_ab(h_a) */
-  double vsig; /* signal speed of eq. (9) if approaching and interacting */
+  double mu;   /* v_ab . r_hat if approaching and interacting, else 0 */
 };
 
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
  * dW(h_i), dW(h_j) and v_ab . r_hat. Branch-free, so that the loops that
- * inline it vectorise. The timestep's signal speed does not drop with the
- * viscosity: it keeps at least alpha = 1, beta = 2, so that an inviscid
- * run still sees particles approaching each other. */
+ * inline it vectorise. */
 KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
                                            const struct force_constants *c,
-                                           struct force_arrays f, int i,
-                                           int j) {
-  const double *restrict x = f.x, *restrict v = f.v, *restrict m = f.m;
-  const double *restrict hinv = f.hinv, *restrict cs = f.cs;
-  const double *restrict Prho2 = f.Prho2, *restrict rhoinv = f.rhoinv;
-  const double *restrict alpha = f.alpha;
-  const double dx = x[i] - x[j];
+                                           const struct force_particle *i,
+                                           const struct force_particle *j) {
+  const double dx = i->x - j->x;
   const double r = fabs(dx);
   const double rhat = copysign(1.0, dx);
-  const double qi = r * hinv[i], qj = r * hinv[j];
-  const double dwi = c->norm * hinv[i] * hinv[i] * df(qi);
-  const double dwj = c->norm * hinv[j] * hinv[j] * df(qj);
-  const double vdotr = (v[i] - v[j]) * rhat;      /* v_ab . r_hat */
-  const double mu = vdotr < 0.0 ? vdotr : 0.0;    /* approaching only (8) */
-  const double vsig_i = alpha[i] * cs[i] - c->beta * mu; /* (9) */
-  const double vsig_j = alpha[j] * cs[j] - c->beta * mu;
+  const double qi = r * i->hinv, qj = r * j->hinv;
+  const double dwi = i->dw_norm * df(qi), dwj = j->dw_norm * df(qj);
+  const double vdotr = (i->v - j->v) * rhat;   /* v_ab . r_hat */
+  const double mu = vdotr < 0.0 ? vdotr : 0.0; /* approaching only (8) */
+  const double vsig_i = i->alpha_cs - c->beta * mu; /* (9) */
+  const double vsig_j = j->alpha_cs - c->beta * mu;
   /* (P + q) / (Omega rho^2) with q = -rho vsig mu / 2, eq. (8) */
-  const double term_i = Prho2[i] - 0.5 * vsig_i * mu * rhoinv[i];
-  const double term_j = Prho2[j] - 0.5 * vsig_j * mu * rhoinv[j];
-  const double alpha_dt = alpha[i] > 1.0 ? alpha[i] : 1.0;
+  const double term_i = i->Prho2 - vsig_i * mu * i->half_rhoinv;
+  const double term_j = j->Prho2 - vsig_j * mu * j->half_rhoinv;
   const double qmin = qi < qj ? qi : qj; /* < support: the pair interacts */
-  const double vsig_pair = mu < 0.0 ? alpha_dt * cs[i] - c->beta_dt * mu : 0.0;
   struct pair_terms t;
-  t.a = -m[j] * (term_i * dwi + term_j * dwj) * rhat; /* (2) */
-  t.dudt = m[j] * term_i * vdotr * dwi;               /* (10) */
-  t.divv = m[j] * vdotr * dwi;
-  t.vsig = qmin < c->support ? vsig_pair : 0.0;
+  t.a = -j->m * (term_i * dwi + term_j * dwj) * rhat; /* (2) */
+  t.dudt = j->m * term_i * vdotr * dwi;               /* (10) */
+  t.divv = j->m * vdotr * dwi;
+  t.mu = qmin < c->support ? mu : 0.0;
   return t;
+}
+
+/* sum += t: the sums add; mu keeps the most negative (the fastest
+ * approach, which sets the timestep's signal speed). */
+KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
+                                  const struct pair_terms *t) {
+  sum->a += t->a;
+  sum->dudt += t->dudt;
+  sum->divv += t->divv;
+  sum->mu = t->mu < sum->mu ? t->mu : sum->mu;
 }
 
 /* One block's sums, per particle: set by the stencil loops (force_offsets
@@ -96,23 +110,14 @@ struct force_block {
   double a[STENCIL_BLOCK];
   double dudt[STENCIL_BLOCK];
   double divv[STENCIL_BLOCK];
-  double vsig[STENCIL_BLOCK];
+  double mu[STENCIL_BLOCK];
 };
-
-/* sum += t: the sums add, the signal speed is the larger. */
-KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
-                                  const struct pair_terms *t) {
-  sum->a += t->a;
-  sum->dudt += t->dudt;
-  sum->divv += t->divv;
-  sum->vsig = t->vsig > sum->vsig ? t->vsig : sum->vsig;
-}
 
 /* Particle b's sums in the block, and back. */
 KERNEL_INLINE struct pair_terms force_block_get(const struct force_block *blk,
                                                 int b) {
   const struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
-                                 blk->vsig[b]};
+                                 blk->mu[b]};
   return sum;
 }
 
@@ -121,47 +126,77 @@ KERNEL_INLINE void force_block_put(struct force_block *blk, int b,
   blk->a[b] = sum->a;
   blk->dudt[b] = sum->dudt;
   blk->divv[b] = sum->divv;
-  blk->vsig[b] = sum->vsig;
+  blk->mu[b] = sum->mu;
 }
 
-/* Adds the pairs (i, i + k) for k in [lo, hi], k != 0, in order of
- * increasing k, to particle i's sums. The self pair (r = 0, dW = 0,
- * v_ab = 0) would add exactly zero and is left out. */
-KERNEL_INLINE void force_stencil(kernel_slope df,
-                                 const struct force_constants *c,
-                                 struct force_arrays f, int i, int lo, int hi,
-                                 struct pair_terms *sum) {
-  /* unrolled in full when lo and hi are constants, as the vectoriser of
-   * the loop over particles needs */
-#pragma GCC unroll 16
-  for (int k = lo; k <= hi; k++) {
-    if (k == 0)
-      continue;
-    const struct pair_terms t = force_pair(df, c, f, i, i + k);
-    pair_terms_add(sum, &t);
+/* The widest stencil the vectorised loop takes as a constant. */
+enum { FORCE_KMAX = 4, FORCE_WINDOW = STENCIL_BLOCK + 2 * FORCE_KMAX };
+
+/* The products of particles [first, first + len) that a block's
+ * vectorised pair loop reads, as force_particle_of makes them: made once
+ * per particle, not once per pair. */
+struct force_window {
+  int first;
+  double dw_norm[FORCE_WINDOW], alpha_cs[FORCE_WINDOW];
+  double Prho2[FORCE_WINDOW], half_rhoinv[FORCE_WINDOW];
+};
+
+static void force_window_fill(const struct force_constants *c,
+                              const struct force_arrays *arrays, int first,
+                              int len, struct force_window *restrict w) {
+  w->first = first;
+#pragma omp simd
+  for (int s = 0; s < len; s++) {
+    const struct force_particle f = force_particle_of(c, arrays, first + s);
+    w->dw_norm[s] = f.dw_norm;
+    w->alpha_cs[s] = f.alpha_cs;
+    w->Prho2[s] = f.Prho2;
+    w->half_rhoinv[s] = f.half_rhoinv;
   }
 }
 
+/* Particle j, from the arrays and the window. */
+KERNEL_INLINE struct force_particle
+force_window_get(const struct force_arrays *a, const struct force_window *w,
+                 int j) {
+  const int s = j - w->first;
+  const struct force_particle f = {a->x[j],       a->v[j],
+                                   a->m[j],       a->hinv[j],
+                                   w->dw_norm[s], w->alpha_cs[s],
+                                   w->Prho2[s],   w->half_rhoinv[s]};
+  return f;
+}
+
 /* Sets the sums of block particles [from, to), whose stencils lie inside
- * [0, n): one loop vectorised across particles (with K a constant, the
- * stencil unrolls). */
+ * the window: one loop vectorised across particles, the pairs (i, i + k)
+ * for k = -K..K in order of increasing k (with K a constant, the stencil
+ * unrolls). The self pair (r = 0, dW = 0, v_ab = 0) would add exactly
+ * zero and is left out. */
 KERNEL_INLINE void force_interior(kernel_slope df,
                                   const struct force_constants *c,
-                                  const struct particles *p,
+                                  const struct force_arrays *arrays,
+                                  const struct force_window *w,
                                   struct force_block *blk, int from, int to,
                                   int K) {
-  const struct force_arrays f = force_arrays_of(p);
   double *restrict a = blk->a, *restrict dudt = blk->dudt;
-  double *restrict divv = blk->divv, *restrict vsig = blk->vsig;
+  double *restrict divv = blk->divv, *restrict mu = blk->mu;
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++) {
-    struct pair_terms sum = {0.0, 0.0, 0.0, f.cs[i]}; /* v_sig >= cs */
-    force_stencil(df, c, f, i, -K, K, &sum);
+    const struct force_particle pi = force_window_get(arrays, w, i);
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0};
+#pragma GCC unroll 16
+    for (int k = -K; k <= K; k++) {
+      if (k == 0)
+        continue;
+      const struct force_particle pj = force_window_get(arrays, w, i + k);
+      const struct pair_terms t = force_pair(df, c, &pi, &pj);
+      pair_terms_add(&sum, &t);
+    }
     a[i - s] = sum.a;
     dudt[i - s] = sum.dudt;
     divv[i - s] = sum.divv;
-    vsig[i - s] = sum.vsig;
+    mu[i - s] = sum.mu;
   }
 }
 
@@ -173,23 +208,37 @@ KERNEL_INLINE void force_interior(kernel_slope df,
 KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
                              const struct particles *p, int K,
                              struct force_block *blk, int lo, int hi) {
-  const struct force_arrays f = force_arrays_of(p);
+  const struct force_arrays arrays = force_arrays_of(p);
   const int n = p->n;
   for (int i = lo; i < hi; i++) {
-    const int b = i - blk->start;
-    struct pair_terms sum = {0.0, 0.0, 0.0, f.cs[i]}; /* v_sig >= cs */
+    const struct force_particle pi = force_particle_of(c, &arrays, i);
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0};
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
       /* q as force_pair computes it (keep the two the same: the skipped
        * terms are exact zeros only for that q) */
-      const double r = fabs(f.x[i] - f.x[j]);
-      if (j == i || (r * f.hinv[i] >= c->support && r * f.hinv[j] >= c->support))
+      const double r = fabs(p->x[i] - p->x[j]);
+      if (j == i ||
+          (r * p->hinv[i] >= c->support && r * p->hinv[j] >= c->support))
         continue;
-      const struct pair_terms t = force_pair(df, c, f, i, j);
+      const struct force_particle pj = force_particle_of(c, &arrays, j);
+      const struct pair_terms t = force_pair(df, c, &pi, &pj);
       pair_terms_add(&sum, &t);
     }
-    force_block_put(blk, b, &sum);
+    force_block_put(blk, i - blk->start, &sum);
   }
+}
+
+/* The interior particles of width K, through the window. */
+KERNEL_INLINE void force_window_pairs(kernel_slope df,
+                                      const struct force_constants *c,
+                                      const struct particles *p,
+                                      struct force_block *blk, int from,
+                                      int to, int K) {
+  const struct force_arrays arrays = force_arrays_of(p);
+  struct force_window w;
+  force_window_fill(c, &arrays, from - K, to - from + 2 * K, &w);
+  force_interior(df, c, &arrays, &w, blk, from, to, K);
 }
 
 /* The real pairs (i, i + k), k = -K..K, of the block's particles. */
@@ -207,16 +256,16 @@ KERNEL_INLINE void force_offsets(kernel_slope df,
   force_cut(df, c, p, K, blk, to, e);
   switch (K) { /* the common widths as constants */
   case 1:
-    force_interior(df, c, p, blk, from, to, 1);
+    force_window_pairs(df, c, p, blk, from, to, 1);
     break;
   case 2:
-    force_interior(df, c, p, blk, from, to, 2);
+    force_window_pairs(df, c, p, blk, from, to, 2);
     break;
   case 3:
-    force_interior(df, c, p, blk, from, to, 3);
+    force_window_pairs(df, c, p, blk, from, to, 3);
     break;
   case 4:
-    force_interior(df, c, p, blk, from, to, 4);
+    force_window_pairs(df, c, p, blk, from, to, 4);
     break;
   default: /* wide stencils: particle by particle */
     force_cut(df, c, p, K, blk, from, to);
@@ -228,14 +277,18 @@ KERNEL_INLINE void force_ghosts(kernel_slope df,
                                 const struct force_constants *c,
                                 const struct particles *restrict p,
                                 struct force_block *blk) {
-  const struct force_arrays f = force_arrays_of(p);
+  const struct force_arrays arrays = force_arrays_of(p);
   struct neighbour_window w = neighbours_start(p, blk->start);
   for (int i = blk->start; i < blk->end; i++) {
     const int b = i - blk->start;
     neighbours_pair_ghosts(p, i, &w);
+    if (w.ghi <= w.glo)
+      continue;
+    const struct force_particle pi = force_particle_of(c, &arrays, i);
     struct pair_terms sum = force_block_get(blk, b);
     for (int j = w.glo; j < w.ghi; j++) {
-      const struct pair_terms t = force_pair(df, c, f, i, j);
+      const struct force_particle pj = force_particle_of(c, &arrays, j);
+      const struct pair_terms t = force_pair(df, c, &pi, &pj);
       pair_terms_add(&sum, &t);
     }
     force_block_put(blk, b, &sum);
@@ -256,7 +309,9 @@ KERNEL_INLINE void force_of_kernel(kernel_slope df,
 static void force_of(const struct params *par, const struct particles *p,
                      int K, struct force_block *blk) {
   const struct force_constants c = {kernel_info(p->kernel)->norm, p->support,
-                                    par->beta, par->beta > 2.0 ? par->beta : 2.0};
+                                    par->beta,
+                                    par->beta > 2.0 ? par->beta : 2.0,
+                                    par->gradh};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
     force_of_kernel(kernel_quintic_df, &c, p, K, blk);
@@ -310,20 +365,29 @@ static void conduction_block(const struct params *par,
 }
 
 /* a, du/dt, v_sig and div v of the block's particles (a = du/dt = 0 for
- * boundary particles, step 14). */
-static void force_block_store(struct particles *p, const struct force_block *blk) {
+ * boundary particles, step 14). The timestep's signal speed does not drop
+ * with the viscosity: it keeps at least alpha = 1, beta = 2, so that an
+ * inviscid run still sees particles approaching each other. It is cs, or
+ * with approaching neighbours max(alpha, 1) cs - max(beta, 2) mu for the
+ * fastest approach mu: eq. (9) for the pair with the largest signal. */
+static void force_block_store(const struct params *par, struct particles *p,
+                              const struct force_block *blk) {
   const int s = blk->start, len = blk->end - blk->start;
+  const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
   const int *restrict type = p->type + s;
-  const double *restrict rhoinv = p->rhoinv + s;
+  const double *restrict rho = p->rho + s, *restrict cs = p->cs + s;
+  const double *restrict alpha = p->alpha + s;
   double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
   double *restrict vsig = p->vsig + s, *restrict divv = p->divv + s;
 #pragma omp simd
   for (int k = 0; k < len; k++) {
-    const int gas = type[k] == PARTICLE_GAS;
-    a[k] = gas ? blk->a[k] : 0.0;
-    dudt[k] = gas ? blk->dudt[k] : 0.0;
-    vsig[k] = blk->vsig[k];
-    divv[k] = -blk->divv[k] * rhoinv[k];
+    const double gas = type[k] == PARTICLE_GAS ? 1.0 : 0.0;
+    const double alpha_dt = alpha[k] > 1.0 ? alpha[k] : 1.0;
+    const double mu = blk->mu[k];
+    a[k] = gas > 0.0 ? blk->a[k] : 0.0;
+    dudt[k] = gas > 0.0 ? blk->dudt[k] : 0.0;
+    vsig[k] = mu < 0.0 ? alpha_dt * cs[k] - beta_dt * mu : cs[k];
+    divv[k] = -blk->divv[k] * (1.0 / rho[k]);
   }
 }
 
@@ -336,7 +400,7 @@ static void force_block_compute(const struct params *par, struct particles *p,
   force_of(par, p, p->pair_width[b], &blk);
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
-  force_block_store(p, &blk);
+  force_block_store(par, p, &blk);
 }
 
 /* Morris & Monaghan (1997), eq. 7 with their source term:

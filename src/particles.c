@@ -17,7 +17,6 @@ static const size_t DOUBLE_FIELDS[] = {
     offsetof(struct particles, a0),    offsetof(struct particles, dudt0),
     offsetof(struct particles, vsig),  offsetof(struct particles, reach_lo),
     offsetof(struct particles, reach_hi), offsetof(struct particles, hinv),
-    offsetof(struct particles, Prho2),    offsetof(struct particles, rhoinv),
     offsetof(struct particles, omega),    offsetof(struct particles, alpha),
     offsetof(struct particles, dalpha),   offsetof(struct particles, dalpha0),
     offsetof(struct particles, divv),     offsetof(struct particles, divv0),

@@ -103,7 +103,6 @@ static void compare(struct check_tally *t, const char *label,
     exit(2);
   density_sum(p);
   eos_compute(par, p);
-  force_prepare(p, 0, 0, p->n);
   if (periodic)
     ghosts_refresh(p);
   neighbours_prepare(p);

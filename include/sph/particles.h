@@ -28,9 +28,7 @@ struct particles {
   double *a0;    /* a and du/dt of the last step, leapfrog eq. (6) */
   double *dudt0;
   double *vsig;     /* signal speed for the timestep */
-  double *hinv;     /* per-particle factors of the pair loop: 1/h (from */
-  double *Prho2;    /* the density step), P/(Omega rho^2) and 1/rho (force */
-  double *rhoinv;   /* prepare), so that the pair loop divides nowhere */
+  double *hinv;  /* 1/h, from the density step (the pair loops multiply) */
   double *omega; /* grad-h term Omega (set by the gradh solver only) */
   double *alpha;   /* viscosity alpha of each particle (eqs. 8-9) */
   double *dalpha;  /* its time derivative (avswitch = mm97) */
