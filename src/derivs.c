@@ -12,12 +12,11 @@
 #include <float.h>
 #include <math.h>
 
-/* What the pair loop needs of particles [start, end) once their rho and h
- * are known: P and cs; then the health check of the state, into
- * p->state_healthy. */
+/* The health check of the state of particles [start, end) once their rho
+ * and h are known, into p->state_healthy. (The pair loop makes P and cs
+ * itself.) */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
-  eos_compute_range(par, p, start, end);
   p->state_healthy[start / STENCIL_BLOCK] =
       derivs_state_healthy(par, p, start, end);
 }
@@ -52,10 +51,17 @@ static int bad(double value, int must_be_positive) {
 static const char *const CHECKED[] = {"x", "h", "rho", "u", "P", "cs", "a"};
 enum { NCHECKED = sizeof CHECKED / sizeof CHECKED[0] };
 
-static double checked_value(const struct particles *p, int k, int i) {
-  const double *const arrays[NCHECKED] = {p->x, p->h, p->rho, p->u,
-                                          p->P, p->cs, p->a};
-  return arrays[k][i];
+static double checked_value(const struct params *par,
+                            const struct particles *p, int k, int i) {
+  const double values[NCHECKED] = {
+      p->x[i],
+      p->h[i],
+      p->rho[i],
+      p->u[i],
+      eos_pressure(par, p->rho[i], p->u[i]),
+      eos_sound_speed(par, p->rho[i], p->u[i]),
+      p->a[i]};
+  return values[k];
 }
 
 static int must_be_positive(const struct params *par, int k) {
@@ -68,16 +74,19 @@ int derivs_state_healthy(const struct params *par, const struct particles *p,
                          int start, int end) {
   const double floor_P = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
   const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
-  const double *restrict P = p->P, *restrict cs = p->cs;
+  const double *restrict u = p->u;
+  const struct eos_law eos = eos_law_of(par);
   double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
+    const double P = eos_law_pressure(eos, rho[i], u[i]);
+    const double cs = eos_law_sound_speed(eos, rho[i], u[i]);
     /* inf or NaN if any is; a NaN fails every comparison */
-    const double sum = x[i] + h[i] + rho[i] + P[i] + cs[i];
+    const double sum = x[i] + h[i] + rho[i] + P + cs;
     const double low = h[i] < rho[i] ? h[i] : rho[i];
-    const double lowest = low < cs[i] ? low : cs[i]; /* must be > 0 */
+    const double lowest = low < cs ? low : cs; /* must be > 0 */
     const double ok =
-        fabs(sum) <= DBL_MAX && lowest > 0.0 && P[i] > floor_P ? 1.0 : 0.0;
+        fabs(sum) <= DBL_MAX && lowest > 0.0 && P > floor_P ? 1.0 : 0.0;
     healthy = ok < healthy ? ok : healthy;
   }
   return healthy > 0.0;
@@ -117,7 +126,7 @@ struct derivs_failure derivs_check(const struct params *par,
     return f;
   for (int k = 0; k < NCHECKED; k++) {
     for (int i = 0; i < p->n; i++) {
-      const double value = checked_value(p, k, i);
+      const double value = checked_value(par, p, k, i);
       if (bad(value, must_be_positive(par, k))) {
         f.index = i;
         f.id = p->id[i];

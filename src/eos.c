@@ -5,10 +5,11 @@ void eos_compute_range(const struct params *p, struct particles *part,
                        int start, int end) {
   const double *restrict rho = part->rho, *restrict u = part->u;
   double *restrict P = part->P, *restrict cs = part->cs;
+  const struct eos_law eos = eos_law_of(p);
 #pragma omp simd
   for (int i = start; i < end; i++) {
-    P[i] = eos_pressure(p, rho[i], u[i]);
-    cs[i] = eos_sound_speed(p, rho[i], u[i]);
+    P[i] = eos_law_pressure(eos, rho[i], u[i]);
+    cs[i] = eos_law_sound_speed(eos, rho[i], u[i]);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "sph/force.h"
 
+#include "sph/eos.h"
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
@@ -16,12 +17,15 @@ struct force_constants {
   double beta;    /* viscosity beta, eq. (9) */
   double beta_dt; /* beta' = max(beta, 2) of the timestep's signal speed */
   int gradh;      /* 1: P / (Omega rho^2), else Omega = 1 */
+  struct eos_law eos; /* the equation of state */
 };
 
-/* One particle as the pair terms see it: its state, and the products of
- * it that every pair would otherwise compute again. */
+/* One particle as the pair terms see it: its state, its P and cs from the
+ * equation of state (steps 6, 17: made here, where the pair loop needs
+ * them, not stored), and the products of it that every pair would
+ * otherwise compute again. */
 struct force_particle {
-  double x, v, m, hinv;
+  double x, v, m, hinv, cs;
   double dw_norm;     /* sigma / h^2: dW/dr = dw_norm f'(q) */
   double alpha_cs;    /* alpha cs of eq. (9) */
   double Prho2;       /* P / (Omega rho^2), eqs. (2) and (10) */
@@ -30,12 +34,12 @@ struct force_particle {
 
 /* The particle arrays that force_particle_of reads. */
 struct force_arrays {
-  const double *x, *v, *m, *hinv, *rho, *P, *cs, *alpha, *omega;
+  const double *x, *v, *m, *hinv, *rho, *u, *alpha, *omega;
 };
 
 static struct force_arrays force_arrays_of(const struct particles *p) {
-  const struct force_arrays f = {p->x,   p->v, p->m,  p->hinv,    p->rho,
-                                 p->P,   p->cs, p->alpha, p->omega};
+  const struct force_arrays f = {p->x,   p->v, p->m,     p->hinv,
+                                 p->rho, p->u, p->alpha, p->omega};
   return f;
 }
 
@@ -43,14 +47,16 @@ KERNEL_INLINE struct force_particle
 force_particle_of(const struct force_constants *c, const struct force_arrays *a,
                   int j) {
   const double rhoinv = 1.0 / a->rho[j];
+  const double P = eos_law_pressure(c->eos, a->rho[j], a->u[j]);
   struct force_particle f;
   f.x = a->x[j];
   f.v = a->v[j];
   f.m = a->m[j];
   f.hinv = a->hinv[j];
+  f.cs = eos_law_sound_speed(c->eos, a->rho[j], a->u[j]);
   f.dw_norm = c->norm * a->hinv[j] * a->hinv[j];
-  f.alpha_cs = a->alpha[j] * a->cs[j];
-  f.Prho2 = a->P[j] * rhoinv * rhoinv;
+  f.alpha_cs = a->alpha[j] * f.cs;
+  f.Prho2 = P * rhoinv * rhoinv;
   if (c->gradh)
     f.Prho2 /= a->omega[j]; /* Omega = 1 exactly in the spec's scheme */
   f.half_rhoinv = 0.5 * rhoinv;
@@ -104,9 +110,11 @@ KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
 }
 
 /* One block's sums, per particle: set by the stencil loops (force_offsets
- * takes each particle once), then added to by the ghost pairs. */
+ * takes each particle once), then added to by the ghost pairs; and its
+ * particles' cs. */
 struct force_block {
   int start, end;
+  double cs[STENCIL_BLOCK];
   double a[STENCIL_BLOCK];
   double dudt[STENCIL_BLOCK];
   double divv[STENCIL_BLOCK];
@@ -137,17 +145,20 @@ enum { FORCE_KMAX = 4, FORCE_WINDOW = STENCIL_BLOCK + 2 * FORCE_KMAX };
  * per particle, not once per pair. */
 struct force_window {
   int first;
-  double dw_norm[FORCE_WINDOW], alpha_cs[FORCE_WINDOW];
+  double cs[FORCE_WINDOW], dw_norm[FORCE_WINDOW], alpha_cs[FORCE_WINDOW];
   double Prho2[FORCE_WINDOW], half_rhoinv[FORCE_WINDOW];
 };
 
 static void force_window_fill(const struct force_constants *c,
                               const struct force_arrays *arrays, int first,
                               int len, struct force_window *restrict w) {
+  const struct force_constants constants = *c;
+  const struct force_arrays in = *arrays; /* both in registers */
   w->first = first;
 #pragma omp simd
   for (int s = 0; s < len; s++) {
-    const struct force_particle f = force_particle_of(c, arrays, first + s);
+    const struct force_particle f = force_particle_of(&constants, &in, first + s);
+    w->cs[s] = f.cs;
     w->dw_norm[s] = f.dw_norm;
     w->alpha_cs[s] = f.alpha_cs;
     w->Prho2[s] = f.Prho2;
@@ -160,10 +171,11 @@ KERNEL_INLINE struct force_particle
 force_window_get(const struct force_arrays *a, const struct force_window *w,
                  int j) {
   const int s = j - w->first;
-  const struct force_particle f = {a->x[j],       a->v[j],
-                                   a->m[j],       a->hinv[j],
-                                   w->dw_norm[s], w->alpha_cs[s],
-                                   w->Prho2[s],   w->half_rhoinv[s]};
+  const struct force_particle f = {a->x[j],        a->v[j],
+                                   a->m[j],        a->hinv[j],
+                                   w->cs[s],       w->dw_norm[s],
+                                   w->alpha_cs[s], w->Prho2[s],
+                                   w->half_rhoinv[s]};
   return f;
 }
 
@@ -180,6 +192,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
                                   int K) {
   double *restrict a = blk->a, *restrict dudt = blk->dudt;
   double *restrict divv = blk->divv, *restrict mu = blk->mu;
+  double *restrict cs = blk->cs;
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++) {
@@ -197,6 +210,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
     dudt[i - s] = sum.dudt;
     divv[i - s] = sum.divv;
     mu[i - s] = sum.mu;
+    cs[i - s] = pi.cs;
   }
 }
 
@@ -226,6 +240,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
       pair_terms_add(&sum, &t);
     }
     force_block_put(blk, i - blk->start, &sum);
+    blk->cs[i - blk->start] = pi.cs;
   }
 }
 
@@ -311,7 +326,7 @@ static void force_of(const struct params *par, const struct particles *p,
   const struct force_constants c = {kernel_info(p->kernel)->norm, p->support,
                                     par->beta,
                                     par->beta > 2.0 ? par->beta : 2.0,
-                                    par->gradh};
+                                    par->gradh, eos_law_of(par)};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
     force_of_kernel(kernel_quintic_df, &c, p, K, blk);
@@ -338,7 +353,9 @@ static double conduction_pair(const struct params *par,
                               int j) {
   const double r = fabs(p->x[i] - p->x[j]);
   const double rho_ab = 0.5 * (p->rho[i] + p->rho[j]);
-  const double v_u = sqrt(fabs(p->P[i] - p->P[j]) / rho_ab);
+  const double P_i = eos_pressure(par, p->rho[i], p->u[i]);
+  const double P_j = eos_pressure(par, p->rho[j], p->u[j]);
+  const double v_u = sqrt(fabs(P_i - P_j) / rho_ab);
   const double fbar = 0.5 * (kernel_w_dw(p->kernel, r, p->hinv[i]).dw +
                              kernel_w_dw(p->kernel, r, p->hinv[j]).dw);
   return p->m[j] * par->alphau * v_u * (p->u[i] - p->u[j]) / rho_ab * fbar;
@@ -375,7 +392,7 @@ static void force_block_store(const struct params *par, struct particles *p,
   const int s = blk->start, len = blk->end - blk->start;
   const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
   const int *restrict type = p->type + s;
-  const double *restrict rho = p->rho + s, *restrict cs = p->cs + s;
+  const double *restrict rho = p->rho + s, *restrict cs = blk->cs;
   const double *restrict alpha = p->alpha + s;
   double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
   double *restrict vsig = p->vsig + s, *restrict divv = p->divv + s;
@@ -412,8 +429,9 @@ static void switch_rates(const struct params *par, struct particles *p) {
   const int n = p->n;
 #pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
   for (int i = 0; i < n; i++) {
+    const double cs = eos_sound_speed(par, p->rho[i], p->u[i]);
     const double decay =
-        (p->alpha[i] - par->alphamin) * par->avdecay * p->cs[i] * p->hinv[i];
+        (p->alpha[i] - par->alphamin) * par->avdecay * cs * p->hinv[i];
     const double source = fmax(-p->divv[i], 0.0) * (par->alpha - p->alpha[i]);
     p->dalpha[i] = p->type[i] == PARTICLE_GAS ? source - decay : 0.0;
   }

@@ -2,6 +2,7 @@
 #include "sph/parallel.h"
 
 #include "sph/derivs.h"
+#include "sph/eos.h"
 #include "sph/stencil.h"
 
 #include <math.h>
@@ -78,8 +79,9 @@ static void switch_cd10(const struct params *par, struct particles *p,
     if (p->type[i] != PARTICLE_GAS)
       continue;
     const double alpha_dt = p->alpha[i] > 1.0 ? p->alpha[i] : 1.0;
-    const double approach = fmax(p->vsig[i] - alpha_dt * p->cs[i], 0.0) / beta_dt;
-    const double vsig = p->cs[i] + approach;
+    const double cs = eos_sound_speed(par, p->rho[i], p->u[i]);
+    const double approach = fmax(p->vsig[i] - alpha_dt * cs, 0.0) / beta_dt;
+    const double vsig = cs + approach;
     const double support = p->support * p->h[i];
     const double ddivv_dt = (p->divv[i] - p->divv0[i]) / dt;
     const double h2a = support * support * fmax(-ddivv_dt, 0.0);
@@ -146,8 +148,9 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
   }
 }
 
-/* The end of the step, block by block: the corrector, the cd10 switch,
- * then the checks of the new state (the next timestep and the health
+/* The end of the step, block by block: the cd10 switch (which uses cs of
+ * the u that derivs saw, so before u is corrected), the corrector, then
+ * the checks of the new state (the next timestep and the health
  * check's fast pass) while the block is in cache. */
 static struct step_checks integrate_finish(const struct params *par,
                                            struct particles *p, double dt) {
@@ -160,9 +163,9 @@ static struct step_checks integrate_finish(const struct params *par,
     reduction(&& : healthy) if (n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++) {
     const int start = b * END_BLOCK, end = end_block_stop(n, b);
-    integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
-    if (par->avswitch == AVSWITCH_CD10)
+    if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
       switch_cd10(par, p, dt, start, end);
+    integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
     const double dt_b = timestep_range(p, start, end);
     dt_min = dt_b < dt_min ? dt_b : dt_min;
     healthy = derivs_step_healthy(par, p, start, end) &&

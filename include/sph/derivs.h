@@ -8,7 +8,9 @@
 #include "sph/problems.h"
 
 /* Puts periodic particles back in the box, keeps them sorted, then
- * computes rho (and h), P, cs, a, du/dt and vsig. Returns 0, or -1 with a
+ * computes rho (and h), a, du/dt, vsig and div v (P and cs, from the
+ * equation of state, are made where they are needed: eos_compute() fills
+ * their arrays for output). Returns 0, or -1 with a
  * message printed (ghosts that do not fit). */
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p);
@@ -19,7 +21,8 @@ int derivs(const struct params *par, const struct problem *prob,
 void derivs_set_constant_alpha(const struct params *par, struct particles *p);
 
 /* The first real particle whose x, h, rho, u, P, cs or a is non-finite,
- * or whose h, rho or cs is not positive (nor u or P, if adiabatic). */
+ * or whose h, rho or cs is not positive (nor u or P, if adiabatic), with
+ * P and cs from the equation of state. */
 struct derivs_failure {
   int index;            /* slot in the arrays, -1 if none */
   int id;               /* the particle's id */
@@ -31,7 +34,7 @@ struct derivs_failure derivs_check(const struct params *par,
 
 /* The fast test of particles [start, end), on the calling thread, in two
  * vectorised parts, each done while its quantities are in cache: the
- * state derivs makes (x, h, rho, P, cs; derivs records it per block in
+ * state derivs makes (x, h, rho, and P, cs from rho and u; derivs records it per block in
  * p->state_healthy), and u and a after the corrector. derivs_check()
  * finds no failure among them iff both return 1. */
 int derivs_state_healthy(const struct params *par, const struct particles *p,
