@@ -5,6 +5,7 @@
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
 #include "sph/stencil.h"
+#include "sph/timestep.h"
 
 #include <math.h>
 
@@ -406,6 +407,8 @@ static void force_block_store(const struct params *par, struct particles *p,
     vsig[k] = mu < 0.0 ? alpha_dt * cs[k] - beta_dt * mu : cs[k];
     divv[k] = -blk->divv[k] * (1.0 / rho[k]);
   }
+  p->timestep_rates[s / STENCIL_BLOCK] =
+      timestep_rates_of(p, blk->start, blk->end); /* from L1 */
 }
 
 /* Block b: its sums, then a, du/dt, v_sig and div v of its particles. */

@@ -4,32 +4,9 @@
 #include "sph/derivs.h"
 #include "sph/eos.h"
 #include "sph/stencil.h"
+#include "sph/timestep.h"
 
 #include <math.h>
-
-/* min over gas particles [start, end) of min(h / vsig, sqrt(h / |a|)), as
- * 1 / max(vsig / h) and sqrt(1 / max(|a| / h)) with 1/h from the density
- * step: no division per particle, and one square root in all. A NaN rate
- * is passed over on its own, as fmax would (the health check finds it). */
-static double timestep_range(const struct particles *p, int start, int end) {
-  const double *restrict hinv = p->hinv, *restrict vsig = p->vsig;
-  const double *restrict a = p->a;
-  const int *restrict type = p->type;
-  double rate_signal = 0.0, rate_force2 = 0.0; /* max vsig/h, max |a|/h */
-#pragma omp simd reduction(max : rate_signal, rate_force2)
-  for (int i = start; i < end; i++) {
-    /* 0 (or NaN) for a boundary particle: never above a rate >= 0. A
-     * product, not a condition, so that the loop vectorises. */
-    const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
-    const double signal = gas * vsig[i] * hinv[i];
-    const double force2 = gas * fabs(a[i]) * hinv[i];
-    rate_signal = signal > rate_signal ? signal : rate_signal;
-    rate_force2 = force2 > rate_force2 ? force2 : rate_force2;
-  }
-  const double dt_signal = rate_signal > 0.0 ? 1.0 / rate_signal : HUGE_VAL;
-  const double dt_force = rate_force2 > 0.0 ? sqrt(1.0 / rate_force2) : HUGE_VAL;
-  return dt_force < dt_signal ? dt_force : dt_signal;
-}
 
 /* The end-of-step passes go block by block, so that each block is read
  * from memory once (a minimum is the same in any order: bitwise the same
@@ -46,6 +23,15 @@ static int blocks_state_healthy(const struct particles *p, int start,
   return healthy;
 }
 
+/* The timestep of particles [start, end), from the rates the pair loop
+ * recorded per block (start is a multiple of STENCIL_BLOCK). */
+static double blocks_timestep(const struct particles *p, int start, int end) {
+  struct timestep_rates r = {0.0, 0.0};
+  for (int b = start / STENCIL_BLOCK; b < stencil_blocks(end); b++)
+    r = timestep_rates_max(r, p->timestep_rates[b]);
+  return timestep_of_rates(r);
+}
+
 static int end_blocks(int n) { return (n + END_BLOCK - 1) / END_BLOCK; }
 static int end_block_stop(int n, int b) {
   return (b + 1) * END_BLOCK < n ? (b + 1) * END_BLOCK : n;
@@ -58,7 +44,8 @@ double integrate_timestep(const struct params *par,
 #pragma omp parallel for schedule(static) reduction(min : dt) \
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++) {
-    const double dt_b = timestep_range(p, b * END_BLOCK, end_block_stop(n, b));
+    const double dt_b = timestep_of_rates(
+        timestep_rates_of(p, b * END_BLOCK, end_block_stop(n, b)));
     dt = dt_b < dt ? dt_b : dt;
   }
   return par->ccour * dt;
@@ -166,7 +153,7 @@ static struct step_checks integrate_finish(const struct params *par,
     if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
       switch_cd10(par, p, dt, start, end);
     integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
-    const double dt_b = timestep_range(p, start, end);
+    const double dt_b = blocks_timestep(p, start, end);
     dt_min = dt_b < dt_min ? dt_b : dt_min;
     healthy = derivs_step_healthy(par, p, start, end) &&
               blocks_state_healthy(p, start, end) && healthy;

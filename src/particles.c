@@ -2,6 +2,7 @@
 
 #include "sph/parallel.h"
 #include "sph/stencil.h"
+#include "sph/timestep.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -51,6 +52,8 @@ int particles_alloc(struct particles *p, int capacity) {
   ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->state_healthy = calloc(nblocks, sizeof(int))) != NULL;
+  ok &= (p->timestep_rates = calloc(nblocks, sizeof *p->timestep_rates)) !=
+        NULL;
   if (!ok) {
     particles_free(p);
     return -1;
@@ -70,7 +73,9 @@ void particles_free(struct particles *p) {
   free(p->gather_width);
   free(p->pair_width);
   free(p->state_healthy);
+  free(p->timestep_rates);
   p->gather_width = p->pair_width = p->state_healthy = NULL;
+  p->timestep_rates = NULL;
 }
 
 void particles_copy(struct particles *p, int dst, int src) {

@@ -6,6 +6,8 @@
 
 #include <stddef.h>
 
+struct timestep_rates;
+
 enum particle_type { PARTICLE_GAS = 0, PARTICLE_BOUNDARY = 1 };
 
 struct particles {
@@ -49,6 +51,9 @@ struct particles {
   /* Per block: 1 if its x, h, rho, P and cs passed the fast health check
    * (derivs_state_healthy, done by derivs as it makes them). */
   int *state_healthy;
+  /* Per block: the timestep's rates of its gas particles (timestep.h),
+   * recorded by the pair loop with vsig and a. */
+  struct timestep_rates *timestep_rates;
 };
 
 /* Allocates every array for capacity particles, zeroed. Returns 0 or -1. */
