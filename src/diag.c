@@ -17,16 +17,11 @@ static const struct {
 };
 enum { NCOLUMNS = sizeof COLUMNS / sizeof COLUMNS[0] };
 
-/* Sums over fixed blocks of particles, then the blocks in order. Within a
- * block, particle i goes to lane (i - start) % DIAG_LANES, each lane sums
- * in order and the lanes are added in order: the same rounding on any
- * number of threads and for any vector width (the lanes are in the
- * source, not chosen by the compiler), and a loop that vectorises. */
-enum { DIAG_BLOCK = 4096, DIAG_LANES = 8 };
-
-struct diag_sums {
-  double ekin, etherm, px, rhomax;
-};
+/* Within a block of particles, particle i goes to lane (i - start) %
+ * DIAG_LANES, each lane sums in order and the lanes are added in order:
+ * the same rounding for any vector width (the lanes are in the source,
+ * not chosen by the compiler), and a loop that vectorises. */
+enum { DIAG_LANES = 8 };
 
 static inline void lane_add(const double *restrict m, const double *restrict v,
                             const double *restrict u, const double *restrict rho,
@@ -39,8 +34,8 @@ static inline void lane_add(const double *restrict m, const double *restrict v,
   rhomax[l] = rho[i] > rhomax[l] ? rho[i] : rhomax[l];
 }
 
-static struct diag_sums block_sums(const struct particles *p, int start,
-                                   int end) {
+struct diag_sums diag_sums_of(const struct particles *p, int start,
+                              int end) {
   const double *restrict m = p->m, *restrict v = p->v, *restrict u = p->u;
   const double *restrict rho = p->rho;
   double ekin[DIAG_LANES] = {0.0}, etherm[DIAG_LANES] = {0.0};
@@ -61,28 +56,40 @@ static struct diag_sums block_sums(const struct particles *p, int start,
   return s;
 }
 
+struct diag_sums diag_sums_add(struct diag_sums total, struct diag_sums s) {
+  total.ekin += s.ekin;
+  total.etherm += s.etherm;
+  total.px += s.px;
+  total.rhomax = s.rhomax > total.rhomax ? s.rhomax : total.rhomax;
+  return total;
+}
+
+struct diag_row diag_row_of(struct diag_sums s, long step, double t,
+                            double dt) {
+  const struct diag_row row = {(double)step, t,           dt,   s.ekin,
+                               s.etherm,     s.ekin + s.etherm, s.px,
+                               s.rhomax};
+  return row;
+}
+
 struct diag_row diag_compute(const struct particles *p, long step, double t,
                              double dt) {
-  struct diag_row row = {(double)step, t, dt, 0.0, 0.0, 0.0, 0.0, 0.0};
   const int nblocks = (p->n + DIAG_BLOCK - 1) / DIAG_BLOCK;
-  for (int first = 0; first < nblocks; first += 64) {
-    struct diag_sums sums[64];
-    const int count = nblocks - first < 64 ? nblocks - first : 64;
+  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
+  for (int first = 0; first < nblocks; first += DIAG_CHUNK) {
+    struct diag_sums sums[DIAG_CHUNK];
+    const int count =
+        nblocks - first < DIAG_CHUNK ? nblocks - first : DIAG_CHUNK;
 #pragma omp parallel for schedule(static) if (count > 1)
     for (int b = 0; b < count; b++) {
       const int start = (first + b) * DIAG_BLOCK;
       const int end = start + DIAG_BLOCK < p->n ? start + DIAG_BLOCK : p->n;
-      sums[b] = block_sums(p, start, end);
+      sums[b] = diag_sums_of(p, start, end);
     }
-    for (int b = 0; b < count; b++) {
-      row.ekin += sums[b].ekin;
-      row.etherm += sums[b].etherm;
-      row.px += sums[b].px;
-      row.rhomax = sums[b].rhomax > row.rhomax ? sums[b].rhomax : row.rhomax;
-    }
+    for (int b = 0; b < count; b++)
+      total = diag_sums_add(total, sums[b]);
   }
-  row.etot = row.ekin + row.etherm;
-  return row;
+  return diag_row_of(total, step, t, dt);
 }
 
 void diag_write_header(FILE *out) {

@@ -10,8 +10,11 @@
 
 /* The end-of-step passes go block by block, so that each block is read
  * from memory once (a minimum is the same in any order: bitwise the same
- * on any number of threads). A block is whole stencil blocks. */
-enum { END_BLOCK = 8 * STENCIL_BLOCK };
+ * on any number of threads). A block is whole stencil blocks, and one
+ * block of the ev.txt sums. */
+enum { END_BLOCK = DIAG_BLOCK };
+typedef char end_block_is_whole_stencil_blocks
+    [END_BLOCK % STENCIL_BLOCK == 0 ? 1 : -1];
 
 /* The health of the state of particles [start, end), as derivs found it
  * (start is a multiple of STENCIL_BLOCK). */
@@ -137,8 +140,10 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
 
 /* The end of the step, block by block: the cd10 switch (which uses cs of
  * the u that derivs saw, so before u is corrected), the corrector, then
- * the checks of the new state (the next timestep and the health
- * check's fast pass) while the block is in cache. */
+ * the checks of the new state (the next timestep and the health check's
+ * fast pass) and the sums of its ev.txt row, while the block is in cache.
+ * The blocks are those of the ev.txt sums (diag.h), DIAG_CHUNK at a time,
+ * so that their sums add in order. */
 static struct step_checks integrate_finish(const struct params *par,
                                            struct particles *p, double dt) {
   const int n = p->n, nblocks = end_blocks(n);
@@ -146,19 +151,29 @@ static struct step_checks integrate_finish(const struct params *par,
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
   double dt_min = HUGE_VAL;
   int healthy = 1;
+  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
+  for (int first = 0; first < nblocks; first += DIAG_CHUNK) {
+    struct diag_sums sums[DIAG_CHUNK];
+    const int count =
+        nblocks - first < DIAG_CHUNK ? nblocks - first : DIAG_CHUNK;
 #pragma omp parallel for schedule(static) reduction(min : dt_min) \
     reduction(&& : healthy) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int b = 0; b < nblocks; b++) {
-    const int start = b * END_BLOCK, end = end_block_stop(n, b);
-    if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
-      switch_cd10(par, p, dt, start, end);
-    integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
-    const double dt_b = blocks_timestep(p, start, end);
-    dt_min = dt_b < dt_min ? dt_b : dt_min;
-    healthy = derivs_step_healthy(par, p, start, end) &&
-              blocks_state_healthy(p, start, end) && healthy;
+    for (int c = 0; c < count; c++) {
+      const int start = (first + c) * END_BLOCK;
+      const int end = end_block_stop(n, first + c);
+      if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
+        switch_cd10(par, p, dt, start, end);
+      integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
+      const double dt_b = blocks_timestep(p, start, end);
+      dt_min = dt_b < dt_min ? dt_b : dt_min;
+      healthy = derivs_step_healthy(par, p, start, end) &&
+                blocks_state_healthy(p, start, end) && healthy;
+      sums[c] = diag_sums_of(p, start, end);
+    }
+    for (int c = 0; c < count; c++)
+      total = diag_sums_add(total, sums[c]);
   }
-  const struct step_checks c = {par->ccour * dt_min, healthy};
+  const struct step_checks c = {par->ccour * dt_min, healthy, total};
   return c;
 }
 

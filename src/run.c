@@ -344,9 +344,8 @@ static int check_timestep(struct run_state *r, double dt_cfl, long *tiny) {
   return -1;
 }
 
-static int log_step(struct run_state *r, double dt) {
-  const struct diag_row row = diag_compute(&r->p, r->step, r->t, dt);
-  diag_write_row(r->ev, &row);
+static int log_row(struct run_state *r, const struct diag_row *row) {
+  diag_write_row(r->ev, row);
   return ferror(r->ev) ? -1 : 0;
 }
 
@@ -433,7 +432,8 @@ static int evolve(struct run_state *r) {
     r->step++;
     r->steps_run++;
     r->t = lands ? target : r->t + dt;
-    if (log_step(r, dt) != 0 || (!checks.healthy && check_health(r) != 0))
+    const struct diag_row row = diag_row_of(checks.sums, r->step, r->t, dt);
+    if (log_row(r, &row) != 0 || (!checks.healthy && check_health(r) != 0))
       return -1;
     dt_cfl = checks.dt_cfl;
     const int stop = r->par->maxsteps > 0 && r->steps_run >= r->par->maxsteps;
@@ -475,7 +475,8 @@ static int start(struct run_state *r) {
                             r->par) != 0 ||
       open_ev(r, 0) != 0)
     return -1;
-  if (log_step(r, 0.0) != 0 || check_health(r) != 0)
+  const struct diag_row row = diag_compute(&r->p, r->step, r->t, 0.0);
+  if (log_row(r, &row) != 0 || check_health(r) != 0)
     return -1;
   if (write_snapshot(r, "snap", 0) != 0) /* step 3: output after setup */
     return -1;

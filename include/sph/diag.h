@@ -18,6 +18,27 @@ struct diag_row {
   double rhomax; /* largest density */
 };
 
+/* The sums of a row are taken over fixed blocks of DIAG_BLOCK particles,
+ * each summed in a fixed order, then the blocks in order (DIAG_CHUNK of
+ * them at a time over the threads): the same rounding on any number of
+ * threads. The end of each step takes them with the corrector
+ * (integrate.c), diag_compute at other times. */
+enum { DIAG_BLOCK = 2048, DIAG_CHUNK = 64 };
+
+struct diag_sums {
+  double ekin, etherm, px, rhomax;
+};
+
+/* The sums over particles [start, end): a block. */
+struct diag_sums diag_sums_of(const struct particles *p, int start, int end);
+
+/* total, then block s (in block order). */
+struct diag_sums diag_sums_add(struct diag_sums total, struct diag_sums s);
+
+struct diag_row diag_row_of(struct diag_sums s, long step, double t,
+                            double dt);
+
+/* The row of the particles as they are. */
 struct diag_row diag_compute(const struct particles *p, long step, double t,
                              double dt);
 

@@ -2,6 +2,7 @@
 #ifndef SPH_INTEGRATE_H
 #define SPH_INTEGRATE_H
 
+#include "sph/diag.h"
 #include "sph/params.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
@@ -26,8 +27,9 @@ int integrate_step(const struct params *par, const struct problem *prob,
 
 /* What integrate_step_checked learns of the new state on its way. */
 struct step_checks {
-  double dt_cfl; /* integrate_timestep() of the new state */
-  int healthy;   /* 0 if derivs_check() would find a failure */
+  double dt_cfl;         /* integrate_timestep() of the new state */
+  int healthy;           /* 0 if derivs_check() would find a failure */
+  struct diag_sums sums; /* the sums of its ev.txt row, as diag_compute */
 };
 
 /* integrate_step, which also fills checks (in the same pass through
