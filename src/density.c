@@ -190,6 +190,26 @@ static int density_kept_width(const struct particles *p,
                             p->support, blk->width - 1);
 }
 
+/* out[k] = 1 / (hfac m[k]), the factor of (7), for a block's masses: one
+ * division for the block when its masses are all the same (as in
+ * equal-mass set-ups), else one each; the same numbers either way. */
+static void inverse_hfac_masses(double hfac, const double *restrict m,
+                                int len, double *restrict out) {
+  double same = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
+#pragma omp simd reduction(min : same)
+  for (int k = 0; k < len; k++)
+    same = m[k] == m[0] ? same : 0.0;
+  if (same > 0.0) {
+    const double inv = 1.0 / (hfac * m[0]);
+    for (int k = 0; k < len; k++)
+      out[k] = inv;
+    return;
+  }
+#pragma omp simd
+  for (int k = 0; k < len; k++)
+    out[k] = 1.0 / (hfac * m[k]);
+}
+
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
  * or once with the h it has. rho_a depends only on h_a (eq. 1 is a
  * gather), so doing the iterations block by block gives the same numbers
@@ -215,11 +235,10 @@ static void density_block_compute(const struct params *par, double hfac,
   double *hinv = blk.hinv, *sum = blk.sum;
   double inv_hfac_m[STENCIL_BLOCK]; /* 1 / (hfac m) of (7) */
   if (update_h) {
+    inverse_hfac_masses(hfac, m, len, inv_hfac_m);
 #pragma omp simd
-    for (int k = 0; k < len; k++) {
-      inv_hfac_m[k] = 1.0 / (hfac * m[k]);
+    for (int k = 0; k < len; k++)
       hinv[k] = rho[k] * inv_hfac_m[k];
-    }
   } else {
 #pragma omp simd
     for (int k = 0; k < len; k++)

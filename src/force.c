@@ -112,10 +112,10 @@ KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
 
 /* One block's sums, per particle: set by the stencil loops (force_offsets
  * takes each particle once), then added to by the ghost pairs; and its
- * particles' cs. */
+ * particles' cs and 1/rho. */
 struct force_block {
   int start, end;
-  double cs[STENCIL_BLOCK];
+  double cs[STENCIL_BLOCK], rhoinv[STENCIL_BLOCK];
   double a[STENCIL_BLOCK];
   double dudt[STENCIL_BLOCK];
   double divv[STENCIL_BLOCK];
@@ -193,7 +193,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
                                   int K) {
   double *restrict a = blk->a, *restrict dudt = blk->dudt;
   double *restrict divv = blk->divv, *restrict mu = blk->mu;
-  double *restrict cs = blk->cs;
+  double *restrict cs = blk->cs, *restrict rhoinv = blk->rhoinv;
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++) {
@@ -212,6 +212,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
     divv[i - s] = sum.divv;
     mu[i - s] = sum.mu;
     cs[i - s] = pi.cs;
+    rhoinv[i - s] = 2.0 * pi.half_rhoinv; /* exact: a power of 2 */
   }
 }
 
@@ -242,6 +243,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
     }
     force_block_put(blk, i - blk->start, &sum);
     blk->cs[i - blk->start] = pi.cs;
+    blk->rhoinv[i - blk->start] = 2.0 * pi.half_rhoinv;
   }
 }
 
@@ -393,7 +395,7 @@ static void force_block_store(const struct params *par, struct particles *p,
   const int s = blk->start, len = blk->end - blk->start;
   const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
   const int *restrict type = p->type + s;
-  const double *restrict rho = p->rho + s, *restrict cs = blk->cs;
+  const double *restrict cs = blk->cs;
   const double *restrict alpha = p->alpha + s;
   double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
   double *restrict vsig = p->vsig + s, *restrict divv = p->divv + s;
@@ -405,7 +407,7 @@ static void force_block_store(const struct params *par, struct particles *p,
     a[k] = gas > 0.0 ? blk->a[k] : 0.0;
     dudt[k] = gas > 0.0 ? blk->dudt[k] : 0.0;
     vsig[k] = mu < 0.0 ? alpha_dt * cs[k] - beta_dt * mu : cs[k];
-    divv[k] = -blk->divv[k] * (1.0 / rho[k]);
+    divv[k] = -blk->divv[k] * blk->rhoinv[k];
   }
   p->timestep_rates[s / STENCIL_BLOCK] =
       timestep_rates_of(p, blk->start, blk->end); /* from L1 */
