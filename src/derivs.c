@@ -80,11 +80,11 @@ int derivs_state_healthy(const struct params *par, const struct particles *p,
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
     const double P = eos_law_pressure(eos, rho[i], u[i]);
-    const double cs = eos_law_sound_speed(eos, rho[i], u[i]);
+    const double cs2 = eos_law_sound_speed2(eos, rho[i], u[i]); /* cs^2 */
     /* inf or NaN if any is; a NaN fails every comparison */
-    const double sum = x[i] + h[i] + rho[i] + P + cs;
+    const double sum = x[i] + h[i] + rho[i] + P + cs2;
     const double low = h[i] < rho[i] ? h[i] : rho[i];
-    const double lowest = low < cs ? low : cs; /* must be > 0 */
+    const double lowest = low < cs2 ? low : cs2; /* must be > 0 */
     const double ok =
         fabs(sum) <= DBL_MAX && lowest > 0.0 && P > floor_P ? 1.0 : 0.0;
     healthy = ok < healthy ? ok : healthy;

@@ -38,6 +38,16 @@ static inline double eos_law_sound_speed(struct eos_law e, double rho,
   return e.cs;
 }
 
+/* cs^2: positive and finite exactly when cs is (for a health check, with
+ * no square root). */
+static inline double eos_law_sound_speed2(struct eos_law e, double rho,
+                                          double u) {
+  (void)rho;
+  if (e.adiabatic)
+    return e.gamma * (e.gamma - 1.0) * u;
+  return e.cs * e.cs;
+}
+
 static inline double eos_pressure(const struct params *p, double rho,
                                   double u) {
   return eos_law_pressure(eos_law_of(p), rho, u);
