@@ -58,13 +58,17 @@ def measure(n: int, threads: int, repeats: int, outdir: Path, policy: str) -> di
             "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in runs)}
 
 
-def snapshot_cost(n: int, outdir: Path) -> dict:
-    """One HDF5 snapshot of n particles against 5 steps."""
-    run = run_once(n, 1, 5, outdir, "passive", output="hdf5")
-    step_seconds = run["ns_per_particle_step"] * 1e-9 * run["n"]
-    return {"n": run["n"], "write_seconds": run["write_seconds"],
-            "five_steps_seconds": 5 * step_seconds,
-            "ratio": run["write_seconds"] / (5 * step_seconds)}
+def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
+    """One HDF5 snapshot of n particles against 5 steps of the same run,
+    1 thread: the medians of repeats runs (a write's time depends on the
+    state of the page cache, and varies several-fold from run to run)."""
+    runs = [run_once(n, 1, 5, outdir, "passive", output="hdf5") for _ in range(repeats)]
+    writes = [r["write_seconds"] for r in runs]
+    five_steps = [5 * r["ns_per_particle_step"] * 1e-9 * r["n"] for r in runs]
+    write, steps = statistics.median(writes), statistics.median(five_steps)
+    return {"n": runs[0]["n"], "write_seconds": write, "write_seconds_all": writes,
+            "five_steps_seconds": steps, "five_steps_seconds_all": five_steps,
+            "ratio": write / steps}
 
 
 def plot(results: list[dict], out: Path) -> None:
@@ -115,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"N = {r['n']:>9d}, {threads} thread(s): {r['ns_per_particle_step']:8.1f} "
                   f"ns/particle/step (median of {args.repeats}: "
                   f"{', '.join(f'{x:.1f}' for x in r['ns_all'])})", flush=True)
-    write = snapshot_cost(int(1e6), scratch)
+    write = snapshot_cost(int(1e6), args.repeats, scratch)
     summary = {"policy": args.policy, "results": results, "snapshot_1e6": write,
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
@@ -123,7 +127,9 @@ def main(argv: list[str] | None = None) -> int:
     plot(results, args.out)
     print(table(results))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
-          f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f})")
+          f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
+          f"medians of {args.repeats}: writes "
+          f"{', '.join(f'{x:.3f}' for x in write['write_seconds_all'])} s)")
     print(f"wrote {args.out / 'bench.json'} and {args.out / 'bench.png'}")
     return 0
 
