@@ -12,9 +12,8 @@
 #include <float.h>
 #include <math.h>
 
-/* The health check of the state of particles [start, end) once their rho
- * and h are known, into p->state_healthy. (The pair loop makes P and cs
- * itself.) */
+/* The health check of x, h and rho of particles [start, end) once they
+ * are known, into p->state_healthy. */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
   p->state_healthy[start / STENCIL_BLOCK] =
@@ -70,23 +69,21 @@ static int must_be_positive(const struct params *par, int k) {
   return positive[k];
 }
 
+/* 0.0 if v is finite, else NaN (inf - inf is NaN): a sum of these is 0.0
+ * exactly when every term is finite, and cannot overflow. */
+static inline double finite_zero(double v) { return v - v; }
+
 int derivs_state_healthy(const struct params *par, const struct particles *p,
                          int start, int end) {
-  const double floor_P = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
+  (void)par;
   const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
-  const double *restrict u = p->u;
-  const struct eos_law eos = eos_law_of(par);
   double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
-    const double P = eos_law_pressure(eos, rho[i], u[i]);
-    const double cs2 = eos_law_sound_speed2(eos, rho[i], u[i]); /* cs^2 */
-    /* inf or NaN if any is; a NaN fails every comparison */
-    const double sum = x[i] + h[i] + rho[i] + P + cs2;
-    const double low = h[i] < rho[i] ? h[i] : rho[i];
-    const double lowest = low < cs2 ? low : cs2; /* must be > 0 */
-    const double ok =
-        fabs(sum) <= DBL_MAX && lowest > 0.0 && P > floor_P ? 1.0 : 0.0;
+    const double finite = finite_zero(x[i]) + finite_zero(h[i]) +
+                          finite_zero(rho[i]); /* a NaN fails == */
+    const double lowest = h[i] < rho[i] ? h[i] : rho[i]; /* must be > 0 */
+    const double ok = finite == 0.0 && lowest > 0.0 ? 1.0 : 0.0;
     healthy = ok < healthy ? ok : healthy;
   }
   return healthy > 0.0;
@@ -94,12 +91,20 @@ int derivs_state_healthy(const struct params *par, const struct particles *p,
 
 int derivs_step_healthy(const struct params *par, const struct particles *p,
                         int start, int end) {
-  const double floor_u = par->eos == EOS_ADIABATIC ? 0.0 : -HUGE_VAL;
-  const double *restrict u = p->u, *restrict a = p->a;
+  const int adiabatic = par->eos == EOS_ADIABATIC;
+  const double floor_u = adiabatic ? 0.0 : -HUGE_VAL;
+  const double floor_P = adiabatic ? 0.0 : -HUGE_VAL;
+  const struct eos_law eos = eos_law_of(par);
+  const double *restrict u = p->u, *restrict a = p->a, *restrict rho = p->rho;
   double healthy = 1.0;
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
-    const double ok = fabs(u[i] + a[i]) <= DBL_MAX && u[i] > floor_u ? 1.0 : 0.0;
+    const double P = eos_law_pressure(eos, rho[i], u[i]);
+    const double cs = eos_law_sound_speed_test(eos, rho[i], u[i]);
+    const double finite = finite_zero(u[i]) + finite_zero(a[i]) +
+                          finite_zero(P) + finite_zero(cs);
+    const double ok =
+        finite == 0.0 && u[i] > floor_u && P > floor_P && cs > 0.0 ? 1.0 : 0.0;
     healthy = ok < healthy ? ok : healthy;
   }
   return healthy > 0.0;

@@ -16,7 +16,6 @@ struct force_constants {
   double norm;    /* the kernel's sigma */
   double support; /* its support in units of h */
   double beta;    /* viscosity beta, eq. (9) */
-  double beta_dt; /* beta' = max(beta, 2) of the timestep's signal speed */
   int gradh;      /* 1: P / (Omega rho^2), else Omega = 1 */
   struct eos_law eos; /* the equation of state */
 };
@@ -212,7 +211,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
     divv[i - s] = sum.divv;
     mu[i - s] = sum.mu;
     cs[i - s] = pi.cs;
-    rhoinv[i - s] = 2.0 * pi.half_rhoinv; /* exact: a power of 2 */
+    rhoinv[i - s] = 2.0 * pi.half_rhoinv; /* 1/rho: 2 (1/2 rho) is exact */
   }
 }
 
@@ -327,9 +326,7 @@ KERNEL_INLINE void force_of_kernel(kernel_slope df,
 static void force_of(const struct params *par, const struct particles *p,
                      int K, struct force_block *blk) {
   const struct force_constants c = {kernel_info(p->kernel)->norm, p->support,
-                                    par->beta,
-                                    par->beta > 2.0 ? par->beta : 2.0,
-                                    par->gradh, eos_law_of(par)};
+                                    par->beta, par->gradh, eos_law_of(par)};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
     force_of_kernel(kernel_quintic_df, &c, p, K, blk);

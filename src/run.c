@@ -282,8 +282,8 @@ static int write_snapshot(struct run_state *r, const char *stem, int index) {
 static int write_snapshot_now(struct run_state *r, const char *stem,
                               int index) {
   /* P and cs as the EOS gives them for the final rho and u of the step
-   * (derivs saw the predicted u*); the next derivs recomputes them anyway,
-   * so this changes what is written, not the evolution. */
+   * (the pair loop makes its own from the predicted u*, and never reads
+   * these arrays): what is written, not the evolution. */
   eos_compute(r->par, &r->p);
   struct snapshot s = {r->par, &r->p, r->t, r->step, NULL, 0.0, 0.0, 0.0};
   if (r->exact.rho) {

@@ -14,7 +14,7 @@ void density_sum(struct particles *p);
 void density_update_h(const struct params *par, struct particles *p);
 
 /* Work on the real particles [start, end) once their h and rho are final
- * (derivs: the EOS and the pair loop's factors), done block by block while
+ * (derivs: the health check of x, h and rho), done block by block while
  * the block is in cache. */
 typedef void (*density_finish_fn)(const struct params *par,
                                   struct particles *p, int start, int end);

@@ -1,5 +1,6 @@
-/* derivs (spec step 7): density, equation of state and acceleration in
- * turn, for the current positions and velocities. */
+/* derivs (spec step 7): density, then the acceleration (with the
+ * equation of state inside the pair loop), for the current positions and
+ * velocities. */
 #ifndef SPH_DERIVS_H
 #define SPH_DERIVS_H
 
@@ -22,7 +23,7 @@ void derivs_set_constant_alpha(const struct params *par, struct particles *p);
 
 /* The first real particle whose x, h, rho, u, P, cs or a is non-finite,
  * or whose h, rho or cs is not positive (nor u or P, if adiabatic), with
- * P and cs from the equation of state. */
+ * P and cs from the equation of state for its rho and u now. */
 struct derivs_failure {
   int index;            /* slot in the arrays, -1 if none */
   int id;               /* the particle's id */
@@ -33,10 +34,11 @@ struct derivs_failure derivs_check(const struct params *par,
                                    const struct particles *p);
 
 /* The fast test of particles [start, end), on the calling thread, in two
- * vectorised parts, each done while its quantities are in cache: the
- * state derivs makes (x, h, rho, and P, cs from rho and u; derivs records it per block in
- * p->state_healthy), and u and a after the corrector. derivs_check()
- * finds no failure among them iff both return 1. */
+ * vectorised parts, each done while its quantities are in cache: x, h
+ * and rho as the density step makes them (derivs records it per block in
+ * p->state_healthy), then u, a, and P and cs from rho and u, after the
+ * corrector. derivs_check() finds no failure among them iff both return
+ * 1. */
 int derivs_state_healthy(const struct params *par, const struct particles *p,
                          int start, int end);
 int derivs_step_healthy(const struct params *par, const struct particles *p,

@@ -38,14 +38,15 @@ static inline double eos_law_sound_speed(struct eos_law e, double rho,
   return e.cs;
 }
 
-/* cs^2: positive and finite exactly when cs is (for a health check, with
- * no square root). */
-static inline double eos_law_sound_speed2(struct eos_law e, double rho,
-                                          double u) {
+/* A value that is positive and finite exactly when the sound speed is,
+ * with no square root (for a health check): gamma (gamma - 1) u, the
+ * square of the adiabatic cs, or the isothermal cs itself. */
+static inline double eos_law_sound_speed_test(struct eos_law e, double rho,
+                                              double u) {
   (void)rho;
   if (e.adiabatic)
     return e.gamma * (e.gamma - 1.0) * u;
-  return e.cs * e.cs;
+  return e.cs;
 }
 
 static inline double eos_pressure(const struct params *p, double rho,

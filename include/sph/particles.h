@@ -48,8 +48,8 @@ struct particles {
    * from step to step as the next guess) and of its pair loop. */
   int *gather_width;
   int *pair_width;
-  /* Per block: 1 if its x, h, rho, P and cs passed the fast health check
-   * (derivs_state_healthy, done by derivs as it makes them). */
+  /* Per block: 1 if its x, h and rho passed the fast health check
+   * (derivs_state_healthy, done by the density step as it makes them). */
   int *state_healthy;
   /* Per block: the timestep's rates of its gas particles (timestep.h),
    * recorded by the pair loop with vsig and a. */
