@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -78,6 +79,10 @@ def plot(results: list[dict], out: Path) -> None:
         ax.loglog([r["n"] for r in rows], [r["ns_per_particle_step"] for r in rows],
                   marker=marker, label=f"{threads} thread{'s' if threads > 1 else ''}")
     ax.axhline(40, color="0.5", ls="--", label="target: 40 ns (1 thread, N = 1e6)")
+    # limits on multiples of 10, so that both ends of the axis carry a label
+    values = [r["ns_per_particle_step"] for r in results] + [40.0]
+    ax.set_ylim(10 * math.floor(0.95 * min(values) / 10),
+                10 * math.ceil(1.05 * max(values) / 10))
     plain = FuncFormatter(lambda value, _: f"{value:g}")  # 60, not 6x10^1
     ax.yaxis.set_major_formatter(plain)
     ax.yaxis.set_minor_formatter(plain)
