@@ -16,8 +16,9 @@
  * are known, into p->state_healthy. */
 static void after_density(const struct params *par, struct particles *p,
                           int start, int end) {
+  (void)par; /* the signature of a density_finish_fn */
   p->state_healthy[start / STENCIL_BLOCK] =
-      derivs_state_healthy(par, p, start, end);
+      derivs_state_healthy(p, start, end);
 }
 
 void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
@@ -73,9 +74,7 @@ static int must_be_positive(const struct params *par, int k) {
  * exactly when every term is finite, and cannot overflow. */
 static inline double finite_zero(double v) { return v - v; }
 
-int derivs_state_healthy(const struct params *par, const struct particles *p,
-                         int start, int end) {
-  (void)par;
+int derivs_state_healthy(const struct particles *p, int start, int end) {
   const double *restrict x = p->x, *restrict h = p->h, *restrict rho = p->rho;
   double healthy = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
 #pragma omp simd reduction(min : healthy)
@@ -118,7 +117,7 @@ static int all_healthy(const struct params *par, const struct particles *p) {
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int start = 0; start < n; start += chunk) {
     const int end = start + chunk < n ? start + chunk : n;
-    healthy = derivs_state_healthy(par, p, start, end) &&
+    healthy = derivs_state_healthy(p, start, end) &&
               derivs_step_healthy(par, p, start, end) && healthy;
   }
   return healthy;

@@ -390,7 +390,7 @@ static void conduction_block(const struct params *par,
 static void force_block_store(const struct params *par, struct particles *p,
                               const struct force_block *blk) {
   const int s = blk->start, len = blk->end - blk->start;
-  const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
+  const double beta_dt = timestep_signal_beta(par->beta);
   const int *restrict type = p->type + s;
   const double *restrict cs = blk->cs;
   const double *restrict alpha = p->alpha + s;
@@ -399,7 +399,7 @@ static void force_block_store(const struct params *par, struct particles *p,
 #pragma omp simd
   for (int k = 0; k < len; k++) {
     const double gas = type[k] == PARTICLE_GAS ? 1.0 : 0.0;
-    const double alpha_dt = alpha[k] > 1.0 ? alpha[k] : 1.0;
+    const double alpha_dt = timestep_signal_alpha(alpha[k]);
     const double mu = blk->mu[k];
     a[k] = gas > 0.0 ? blk->a[k] : 0.0;
     dudt[k] = gas > 0.0 ? blk->dudt[k] : 0.0;

@@ -64,11 +64,11 @@ double integrate_timestep(const struct params *par,
  * from the timestep's signal speed of force.c, alpha' cs - beta' v.r_hat. */
 static void switch_cd10(const struct params *par, struct particles *p,
                         double dt, int start, int end) {
-  const double beta_dt = par->beta > 2.0 ? par->beta : 2.0;
+  const double beta_dt = timestep_signal_beta(par->beta);
   for (int i = start; i < end; i++) {
     if (p->type[i] != PARTICLE_GAS)
       continue;
-    const double alpha_dt = p->alpha[i] > 1.0 ? p->alpha[i] : 1.0;
+    const double alpha_dt = timestep_signal_alpha(p->alpha[i]);
     const double cs = eos_sound_speed(par, p->rho[i], p->u[i]);
     const double approach = fmax(p->vsig[i] - alpha_dt * cs, 0.0) / beta_dt;
     const double vsig = cs + approach;

@@ -39,8 +39,7 @@ struct derivs_failure derivs_check(const struct params *par,
  * p->state_healthy), then u, a, and P and cs from rho and u, after the
  * corrector. derivs_check() finds no failure among them iff both return
  * 1. */
-int derivs_state_healthy(const struct params *par, const struct particles *p,
-                         int start, int end);
+int derivs_state_healthy(const struct particles *p, int start, int end);
 int derivs_step_healthy(const struct params *par, const struct particles *p,
                         int start, int end);
 

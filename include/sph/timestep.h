@@ -46,6 +46,16 @@ timestep_rates_max(struct timestep_rates x, struct timestep_rates y) {
   return r;
 }
 
+/* The timestep's signal speed keeps at least alpha = 1 and beta = 2 of
+ * eq. (9), so that an inviscid run still sees particles approaching:
+ * alpha' = max(alpha, 1), beta' = max(beta, 2). */
+static inline double timestep_signal_alpha(double alpha) {
+  return alpha > 1.0 ? alpha : 1.0;
+}
+static inline double timestep_signal_beta(double beta) {
+  return beta > 2.0 ? beta : 2.0;
+}
+
 /* min(h / vsig, sqrt(h / |a|)) over the particles of the rates: one square
  * root. HUGE_VAL if both are 0. */
 static inline double timestep_of_rates(struct timestep_rates r) {
