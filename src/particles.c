@@ -1,5 +1,6 @@
 #include "sph/particles.h"
 
+#include "sph/memory.h"
 #include "sph/parallel.h"
 #include "sph/stencil.h"
 #include "sph/timestep.h"
@@ -42,12 +43,12 @@ static int **int_field(struct particles *p, int k) {
 int particles_alloc(struct particles *p, int capacity) {
   memset(p, 0, sizeof *p);
   p->capacity = capacity;
+  const size_t size = (size_t)capacity;
   int ok = 1;
   for (int k = 0; k < NDOUBLE; k++)
-    ok &= (*double_field(p, k) = calloc((size_t)capacity, sizeof(double))) !=
-          NULL;
+    ok &= (*double_field(p, k) = memory_zeroed(size, sizeof(double))) != NULL;
   for (int k = 0; k < NINT; k++)
-    ok &= (*int_field(p, k) = calloc((size_t)capacity, sizeof(int))) != NULL;
+    ok &= (*int_field(p, k) = memory_zeroed(size, sizeof(int))) != NULL;
   const size_t nblocks = (size_t)stencil_blocks(capacity) + 1; /* never 0 */
   ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
@@ -62,12 +63,13 @@ int particles_alloc(struct particles *p, int capacity) {
 }
 
 void particles_free(struct particles *p) {
+  const size_t size = (size_t)p->capacity;
   for (int k = 0; k < NDOUBLE; k++) {
-    free(*double_field(p, k));
+    memory_release(*double_field(p, k), size, sizeof(double));
     *double_field(p, k) = NULL;
   }
   for (int k = 0; k < NINT; k++) {
-    free(*int_field(p, k));
+    memory_release(*int_field(p, k), size, sizeof(int));
     *int_field(p, k) = NULL;
   }
   free(p->gather_width);
