@@ -33,6 +33,12 @@ struct density_block {
   double sum[STENCIL_BLOCK];    /* sum_b m_b f(q_ab) for that h */
 };
 
+/* |x_i - x_{i+k}| for x sorted: one subtraction, in the order that makes
+ * it >= 0 (the same number as fabs of either order). */
+KERNEL_INLINE double density_distance(const double *restrict x, int i, int k) {
+  return k < 0 ? x[i] - x[i + k] : x[i + k] - x[i];
+}
+
 /* rho_i = (sigma / h_i) sum_{k=lo..hi} m_{i+k} f(|x_i - x_{i+k}| / h_i)
  * (1): the sum, in order of increasing k. The self term (k = 0, q = 0) is
  * m_i f(0), a constant the compiler folds. */
@@ -42,7 +48,8 @@ KERNEL_INLINE double density_stencil(kernel_shape f, const double *restrict x,
   double sum = 0.0;
 #pragma GCC unroll 16 /* in full for constant lo, hi: see density_interior */
   for (int k = lo; k <= hi; k++)
-    sum += k == 0 ? m[i] * f(0.0) : m[i + k] * f(fabs(x[i] - x[i + k]) * hinv);
+    sum += k == 0 ? m[i] * f(0.0)
+                  : m[i + k] * f(density_distance(x, i, k) * hinv);
   return sum;
 }
 

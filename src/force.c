@@ -72,18 +72,21 @@ struct pair_terms {
 };
 
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
- * dW(h_i), dW(h_j) and v_ab . r_hat. Branch-free, so that the loops that
- * inline it vectorise. */
+ * dW(h_i), dW(h_j) and v_ab . r_hat. rhat is the sign of x_i - x_j, +1 or
+ * -1: the stencil loops know it from the order of the particles (j < i
+ * lies to the left, and so does a j at the same x), and with it a
+ * constant, r and v_ab . r_hat are each one subtraction and the signs
+ * fold. Branch-free, so that the loops that inline it vectorise. */
 KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
                                            const struct force_constants *c,
                                            const struct force_particle *i,
-                                           const struct force_particle *j) {
-  const double dx = i->x - j->x;
-  const double r = fabs(dx);
-  const double rhat = copysign(1.0, dx);
+                                           const struct force_particle *j,
+                                           double rhat) {
+  const int left = rhat > 0.0; /* j to the left of i */
+  const double r = left ? i->x - j->x : j->x - i->x; /* |x_i - x_j| */
   const double qi = r * i->hinv, qj = r * j->hinv;
   const double dwi = i->dw_norm * df(qi), dwj = j->dw_norm * df(qj);
-  const double vdotr = (i->v - j->v) * rhat;   /* v_ab . r_hat */
+  const double vdotr = left ? i->v - j->v : j->v - i->v; /* v_ab . r_hat */
   const double mu = vdotr < 0.0 ? vdotr : 0.0; /* approaching only (8) */
   const double vsig_i = i->alpha_cs - c->beta * mu; /* (9) */
   const double vsig_j = j->alpha_cs - c->beta * mu;
@@ -91,9 +94,10 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   const double term_i = i->Prho2 - vsig_i * mu * i->half_rhoinv;
   const double term_j = j->Prho2 - vsig_j * mu * j->half_rhoinv;
   const double qmin = qi < qj ? qi : qj; /* < support: the pair interacts */
+  const double force = j->m * (term_i * dwi + term_j * dwj);
   struct pair_terms t;
-  t.a = -j->m * (term_i * dwi + term_j * dwj) * rhat; /* (2) */
-  t.dudt = j->m * term_i * vdotr * dwi;               /* (10) */
+  t.a = left ? -force : force;          /* (2): -m_b (...) r_hat */
+  t.dudt = j->m * term_i * vdotr * dwi; /* (10) */
   t.divv = j->m * vdotr * dwi;
   t.mu = qmin < c->support ? mu : 0.0;
   return t;
@@ -149,11 +153,18 @@ struct force_window {
   double Prho2[FORCE_WINDOW], half_rhoinv[FORCE_WINDOW];
 };
 
-static void force_window_fill(const struct force_constants *c,
-                              const struct force_arrays *arrays, int first,
-                              int len, struct force_window *restrict w) {
-  const struct force_constants constants = *c;
+/* The window of one case of the equation of state and of grad-h, given
+ * as constants: the loop then does only its own case's work (a masked
+ * division or square root costs a vector unit as much as a done one). */
+KERNEL_INLINE void force_window_fill_as(const struct force_constants *c,
+                                        const struct force_arrays *arrays,
+                                        int first, int len,
+                                        struct force_window *restrict w,
+                                        int gradh, int adiabatic) {
+  struct force_constants constants = *c;
   const struct force_arrays in = *arrays; /* both in registers */
+  constants.gradh = gradh;
+  constants.eos.adiabatic = adiabatic;
   w->first = first;
 #pragma omp simd
   for (int s = 0; s < len; s++) {
@@ -164,6 +175,20 @@ static void force_window_fill(const struct force_constants *c,
     w->Prho2[s] = f.Prho2;
     w->half_rhoinv[s] = f.half_rhoinv;
   }
+}
+
+static void force_window_fill(const struct force_constants *c,
+                              const struct force_arrays *arrays, int first,
+                              int len, struct force_window *restrict w) {
+  const int gradh = c->gradh != 0, adiabatic = c->eos.adiabatic != 0;
+  if (gradh && adiabatic)
+    force_window_fill_as(c, arrays, first, len, w, 1, 1);
+  else if (gradh)
+    force_window_fill_as(c, arrays, first, len, w, 1, 0);
+  else if (adiabatic)
+    force_window_fill_as(c, arrays, first, len, w, 0, 1);
+  else
+    force_window_fill_as(c, arrays, first, len, w, 0, 0);
 }
 
 /* Particle j, from the arrays and the window. */
@@ -203,7 +228,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
       if (k == 0)
         continue;
       const struct force_particle pj = force_window_get(arrays, w, i + k);
-      const struct pair_terms t = force_pair(df, c, &pi, &pj);
+      const struct pair_terms t = force_pair(df, c, &pi, &pj, k < 0 ? 1.0 : -1.0);
       pair_terms_add(&sum, &t);
     }
     a[i - s] = sum.a;
@@ -237,7 +262,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
           (r * p->hinv[i] >= c->support && r * p->hinv[j] >= c->support))
         continue;
       const struct force_particle pj = force_particle_of(c, &arrays, j);
-      const struct pair_terms t = force_pair(df, c, &pi, &pj);
+      const struct pair_terms t = force_pair(df, c, &pi, &pj, j < i ? 1.0 : -1.0);
       pair_terms_add(&sum, &t);
     }
     force_block_put(blk, i - blk->start, &sum);
@@ -305,7 +330,8 @@ KERNEL_INLINE void force_ghosts(kernel_slope df,
     struct pair_terms sum = force_block_get(blk, b);
     for (int j = w.glo; j < w.ghi; j++) {
       const struct force_particle pj = force_particle_of(c, &arrays, j);
-      const struct pair_terms t = force_pair(df, c, &pi, &pj);
+      const double rhat = copysign(1.0, pi.x - pj.x); /* a ghost: either side */
+      const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
       pair_terms_add(&sum, &t);
     }
     force_block_put(blk, b, &sum);
