@@ -23,6 +23,9 @@ KERNEL_INLINE double density_window(kernel_shape f, const double *restrict x,
   return sum;
 }
 
+/* The widest stencil the vectorised loop takes as a constant. */
+enum { DENSITY_KMAX = 4, DENSITY_GAPS = STENCIL_BLOCK + DENSITY_KMAX };
+
 /* One block's work: its particles [start, end) and their trial h. */
 struct density_block {
   int start, end;
@@ -31,6 +34,11 @@ struct density_block {
   double hinv[STENCIL_BLOCK];   /* 1 / h for the trial h of each particle */
   double room[STENCIL_BLOCK];   /* stencil_room for width */
   double sum[STENCIL_BLOCK];    /* sum_b m_b f(q_ab) for that h */
+  /* The distances of the vectorised loop, the same in every h iteration:
+   * gap[k - 1][j - start + gap_width] = x_{j+k} - x_j, k = 1..gap_width,
+   * for the j it needs; gap_width = 0 until they are measured. */
+  int gap_width;
+  double gap[DENSITY_KMAX][DENSITY_GAPS];
 };
 
 /* |x_i - x_{i+k}| for x sorted: one subtraction, in the order that makes
@@ -53,19 +61,48 @@ KERNEL_INLINE double density_stencil(kernel_shape f, const double *restrict x,
   return sum;
 }
 
+/* The block's gaps for the interior particles [from, to) of width K
+ * (from >= K, to <= n - K), once per width. */
+static void density_measure_gaps(const struct particles *p,
+                                 struct density_block *blk, int from, int to,
+                                 int K) {
+  if (blk->gap_width == K)
+    return;
+  const double *restrict x = p->x;
+  const int first = from - K, offset = K - blk->start;
+  for (int k = 1; k <= K; k++) {
+    double *restrict gap = blk->gap[k - 1] + offset;
+#pragma omp simd
+    for (int j = first; j < to; j++)
+      gap[j] = x[j + k] - x[j];
+  }
+  blk->gap_width = K;
+}
+
 /* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
  * one loop vectorised across particles (with K a constant, the stencil
- * unrolls). */
+ * unrolls), as density_stencil with the distances from the gaps: x_i -
+ * x_{i-k} is the gap of i - k, the same subtraction. */
 KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
                                     struct density_block *blk, int from,
                                     int to, int K) {
-  const double *restrict x = p->x, *restrict m = p->m;
+  density_measure_gaps(p, blk, from, to, K);
+  const double *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
   double *restrict sum = blk->sum;
-  const int s = blk->start;
+  double(*restrict gap)[DENSITY_GAPS] = blk->gap; /* read only */
+  const int s = blk->start, offset = K - s;
 #pragma omp simd
-  for (int i = from; i < to; i++)
-    sum[i - s] = density_stencil(f, x, m, i, hinv[i - s], -K, K);
+  for (int i = from; i < to; i++) {
+    double total = 0.0;
+#pragma GCC unroll 16
+    for (int k = -K; k <= K; k++) {
+      const double r =
+          k < 0 ? gap[-k - 1][i + k + offset] : gap[k - 1][i + offset];
+      total += k == 0 ? m[i] * f(0.0) : m[i + k] * f(r * hinv[i - s]);
+    }
+    sum[i - s] = total;
+  }
 }
 
 /* Particles [lo, hi) of the block one by one: each summed over its own
@@ -232,6 +269,7 @@ static void density_block_compute(const struct params *par, double hfac,
   blk.start = b * STENCIL_BLOCK;
   blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
   blk.glo = blk.ghi = p->n;
+  blk.gap_width = 0;
   density_set_width(p, &blk, p->gather_width[b]);
   const int len = blk.end - blk.start;
   const double norm = kernel_info(p->kernel)->norm;
