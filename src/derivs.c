@@ -27,7 +27,7 @@ void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
 }
 
 int derivs(const struct params *par, const struct problem *prob,
-           struct particles *p) {
+           struct particles *p, enum force_store store) {
   p->kernel = par->kernel;
   p->support = kernel_info(par->kernel)->support;
   if (prob->periodic)
@@ -38,7 +38,7 @@ int derivs(const struct params *par, const struct problem *prob,
   if (prob->periodic)
     ghosts_refresh(p); /* the ghosts copy all of that from their originals */
   neighbours_prepare(p);
-  force_compute(par, p); /* (2), (8)-(10) */
+  force_compute(par, p, store); /* (2), (8)-(10) */
   return 0;
 }
 

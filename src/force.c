@@ -408,20 +408,24 @@ static void conduction_block(const struct params *par,
 }
 
 /* a, du/dt, v_sig and div v of the block's particles (a = du/dt = 0 for
- * boundary particles, step 14). The timestep's signal speed does not drop
- * with the viscosity: it keeps at least alpha = 1, beta = 2, so that an
- * inviscid run still sees particles approaching each other. It is cs, or
- * with approaching neighbours max(alpha, 1) cs - max(beta, 2) mu for the
- * fastest approach mu: eq. (9) for the pair with the largest signal. */
+ * boundary particles, step 14), and the block's timestep rates from them.
+ * v_sig and div v go to p's arrays if store_all, else to scratch. The
+ * timestep's signal speed does not drop with the viscosity: it keeps at
+ * least alpha = 1, beta = 2, so that an inviscid run still sees particles
+ * approaching each other. It is cs, or with approaching neighbours
+ * max(alpha, 1) cs - max(beta, 2) mu for the fastest approach mu: eq. (9)
+ * for the pair with the largest signal. */
 static void force_block_store(const struct params *par, struct particles *p,
-                              const struct force_block *blk) {
+                              const struct force_block *blk, int store_all) {
   const int s = blk->start, len = blk->end - blk->start;
   const double beta_dt = timestep_signal_beta(par->beta);
   const int *restrict type = p->type + s;
   const double *restrict cs = blk->cs;
   const double *restrict alpha = p->alpha + s;
   double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
-  double *restrict vsig = p->vsig + s, *restrict divv = p->divv + s;
+  double vsig_scratch[STENCIL_BLOCK], divv_scratch[STENCIL_BLOCK];
+  double *restrict vsig = store_all ? p->vsig + s : vsig_scratch;
+  double *restrict divv = store_all ? p->divv + s : divv_scratch;
 #pragma omp simd
   for (int k = 0; k < len; k++) {
     const double gas = type[k] == PARTICLE_GAS ? 1.0 : 0.0;
@@ -433,19 +437,19 @@ static void force_block_store(const struct params *par, struct particles *p,
     divv[k] = -blk->divv[k] * blk->rhoinv[k];
   }
   p->timestep_rates[s / STENCIL_BLOCK] =
-      timestep_rates_of(p, blk->start, blk->end); /* from L1 */
+      timestep_rates_of_arrays(type, vsig, a, p->hinv + s, len); /* from L1 */
 }
 
 /* Block b: its sums, then a, du/dt, v_sig and div v of its particles. */
 static void force_block_compute(const struct params *par, struct particles *p,
-                                int b) {
+                                int b, int store_all) {
   struct force_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
   force_of(par, p, p->pair_width[b], &blk);
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
-  force_block_store(par, p, &blk);
+  force_block_store(par, p, &blk, store_all);
 }
 
 /* Morris & Monaghan (1997), eq. 7 with their source term:
@@ -465,11 +469,16 @@ static void switch_rates(const struct params *par, struct particles *p) {
   }
 }
 
-void force_compute(const struct params *par, struct particles *p) {
+void force_compute(const struct params *par, struct particles *p,
+                   enum force_store store) {
   const int nblocks = stencil_blocks(p->n);
+  /* the switches read vsig (cd10) and div v (both) every step */
+  const int store_all =
+      store == FORCE_STORE_ALL || par->avswitch != AVSWITCH_NONE;
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++)
-    force_block_compute(par, p, b);
+    force_block_compute(par, p, b, store_all);
+  p->vsig_divv_current = store_all;
   if (par->avswitch == AVSWITCH_MM97)
     switch_rates(par, p);
 }

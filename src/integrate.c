@@ -179,12 +179,13 @@ static struct step_checks integrate_finish(const struct params *par,
 
 int integrate_step_checked(const struct params *par,
                            const struct problem *prob, struct particles *p,
-                           double dt, struct step_checks *checks) {
+                           double dt, enum force_store store,
+                           struct step_checks *checks) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
   integrate_predict(p, dt, evolve_u, evolve_alpha);
   swap_rates(p, evolve_alpha);
-  if (derivs(par, prob, p) != 0) { /* (5); it may reorder the particles */
+  if (derivs(par, prob, p, store) != 0) { /* (5); it may reorder them */
     swap_rates(p, evolve_alpha); /* a crash file shows the last rates */
     return -1;
   }
@@ -195,5 +196,5 @@ int integrate_step_checked(const struct params *par,
 int integrate_step(const struct params *par, const struct problem *prob,
                    struct particles *p, double dt) {
   struct step_checks checks;
-  return integrate_step_checked(par, prob, p, dt, &checks);
+  return integrate_step_checked(par, prob, p, dt, FORCE_STORE_ALL, &checks);
 }

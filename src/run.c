@@ -302,7 +302,17 @@ static int write_snapshot_now(struct run_state *r, const char *stem,
 }
 
 /* Leaves the state at a numerical failure in crash_NNNNN.h5. */
+/* NaN for each particle's vsig and div v if the last step did not store
+ * them (force_compute): a crash file shows no value of an earlier step. */
+static void mark_unstored(struct particles *p) {
+  if (p->vsig_divv_current)
+    return;
+  for (int i = 0; i < p->n; i++)
+    p->vsig[i] = p->divv[i] = NAN;
+}
+
 static void write_crash(struct run_state *r) {
+  mark_unstored(&r->p);
   if (write_snapshot(r, "crash", r->next_snapshot) == 0)
     fprintf(stderr, "sph1d: the state at the failure is in %s/crash_%05d.h5; "
                     "earlier snapshots are intact\n",
@@ -420,8 +430,16 @@ static int evolve(struct run_state *r) {
               dt, r->step, r->t);
       return -1;
     }
+    /* vsig and div v are stored when a snapshot follows the step, and
+     * while the timestep is below the stall floor (the crash file of a
+     * stall shows the signal speeds that set it) */
+    const int last = r->par->maxsteps > 0 && r->steps_run + 1 >= r->par->maxsteps;
+    const enum force_store store = lands || last || tiny_steps > 0
+                                       ? FORCE_STORE_ALL
+                                       : FORCE_STORE_RATES;
     struct step_checks checks;
-    if (integrate_step_checked(r->par, r->prob, &r->p, dt, &checks) != 0) {
+    if (integrate_step_checked(r->par, r->prob, &r->p, dt, store, &checks) !=
+        0) {
       /* derivs said why (h not converged, ghosts that do not fit) */
       fprintf(stderr, "sph1d: error: the step from t = %.10g (step %ld) "
                       "failed\n",
@@ -467,7 +485,7 @@ static int start(struct run_state *r) {
     fprintf(stderr, "sph1d: error: out of memory for the exact solution\n");
     return -1;
   }
-  if (derivs(r->par, r->prob, &r->p) != 0)
+  if (derivs(r->par, r->prob, &r->p, FORCE_STORE_ALL) != 0)
     return -1;
   /* Nothing is written before the input and the set-up have passed. */
   if (prepare_outdir(r->par) != 0 ||
@@ -505,6 +523,7 @@ static int resume(struct run_state *r, const char *snapshot) {
   printf(" restart: %s at t = %.17g, step %ld, n = %d\n", snapshot, r->t,
          r->step, r->p.n);
   particles_set_hinv(&r->p); /* for the first timestep */
+  r->p.vsig_divv_current = 1; /* the snapshot's, of the step that reached it */
   if (r->par->avswitch == AVSWITCH_NONE)
     derivs_set_constant_alpha(r->par, &r->p);
   r->next_snapshot = index + 1;

@@ -21,7 +21,7 @@ static inline const struct problem *sim_start(struct params *par,
   }
   const struct problem *prob = problems_get(par->problem);
   if (particles_alloc(p, par->nmax) != 0 || prob->setup(par, p) < 0 ||
-      derivs(par, prob, p) != 0) {
+      derivs(par, prob, p, FORCE_STORE_ALL) != 0) {
     fprintf(stderr, "test set-up failed\n");
     exit(2);
   }

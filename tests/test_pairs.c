@@ -106,7 +106,7 @@ static void compare(struct check_tally *t, const char *label,
   if (periodic)
     ghosts_refresh(p);
   neighbours_prepare(p);
-  force_compute(par, p);
+  force_compute(par, p, FORCE_STORE_ALL);
   double err_rho = 0, err_a = 0, err_du = 0, scale_a = 0, scale_du = 0;
   for (int i = 0; i < p->n; i += stride) {
     const double rho = brute_rho(par, p, periodic, i);

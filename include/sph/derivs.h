@@ -4,17 +4,18 @@
 #ifndef SPH_DERIVS_H
 #define SPH_DERIVS_H
 
+#include "sph/force.h"
 #include "sph/params.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
 
 /* Puts periodic particles back in the box, keeps them sorted, then
- * computes rho (and h), a, du/dt, vsig and div v (P and cs, from the
- * equation of state, are made where they are needed: eos_compute() fills
- * their arrays for output). Returns 0, or -1 with a
- * message printed (ghosts that do not fit). */
+ * computes rho (and h), a, du/dt, and vsig and div v as store says
+ * (force_compute; P and cs, from the equation of state, are made where
+ * they are needed: eos_compute() fills their arrays for output). Returns
+ * 0, or -1 with a message printed (ghosts that do not fit). */
 int derivs(const struct params *par, const struct problem *prob,
-           struct particles *p);
+           struct particles *p, enum force_store store);
 
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this

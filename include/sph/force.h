@@ -6,10 +6,20 @@
 #include "sph/params.h"
 #include "sph/particles.h"
 
-/* Fills a, dudt, vsig and divv of the real particles (zero a and du/dt on
- * boundary particles, step 14). Needs x, v, m, h, 1/h, rho, u,
+/* What force_compute stores beside a, du/dt and the timestep's rates per
+ * block (which are all that a step without a viscosity switch needs).
+ * FORCE_STORE_ALL also stores vsig and div v of every particle: for a
+ * snapshot. The switches need them every step, and get them with either
+ * value. Not storing them saves two array writes per step (about a tenth
+ * of a step's time at 10^6 particles). */
+enum force_store { FORCE_STORE_RATES = 0, FORCE_STORE_ALL = 1 };
+
+/* Fills a and dudt of the real particles (zero on boundary particles,
+ * step 14), their timestep rates, and vsig and divv as store says (and
+ * p->vsig_divv_current). Needs x, v, m, h, 1/h, rho, u,
  * alpha (and Omega for gradh = 1) of the real particles and ghosts, the
  * pair widths of the density step, and neighbours_prepare() done. */
-void force_compute(const struct params *par, struct particles *p);
+void force_compute(const struct params *par, struct particles *p,
+                   enum force_store store);
 
 #endif

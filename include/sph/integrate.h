@@ -3,6 +3,7 @@
 #define SPH_INTEGRATE_H
 
 #include "sph/diag.h"
+#include "sph/force.h"
 #include "sph/params.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
@@ -33,9 +34,11 @@ struct step_checks {
 };
 
 /* integrate_step, which also fills checks (in the same pass through
- * memory as the corrector). */
+ * memory as the corrector), and stores vsig and div v as store says
+ * (integrate_step: all). */
 int integrate_step_checked(const struct params *par,
                            const struct problem *prob, struct particles *p,
-                           double dt, struct step_checks *checks);
+                           double dt, enum force_store store,
+                           struct step_checks *checks);
 
 #endif

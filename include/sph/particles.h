@@ -37,6 +37,9 @@ struct particles {
   double *dalpha0; /* ... of the last step, leapfrog */
   double *divv;    /* velocity divergence, -(1/rho) sum m v_ab . grad W */
   double *divv0;   /* ... at the last step (avswitch = cd10) */
+  /* 1 if vsig and divv are of the last derivs call, 0 if it left them as
+   * they were (force_compute's FORCE_STORE_RATES: a step with no output) */
+  int vsig_divv_current;
   double *reach_lo; /* neighbour search helpers (neighbours.c) */
   double *reach_hi;
   int *type; /* enum particle_type */

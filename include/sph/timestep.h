@@ -16,17 +16,16 @@ struct timestep_rates {
   double force;  /* max |a| / h */
 };
 
-/* The rates of particles [start, end), from vsig, a and 1/h: no division
- * per particle. A NaN rate is passed over on its own, as fmax would (the
- * health check finds it). */
+/* The rates of len particles, from their type, vsig, a and 1/h: no
+ * division per particle. A NaN rate is passed over on its own, as fmax
+ * would (the health check finds it). */
 static inline struct timestep_rates
-timestep_rates_of(const struct particles *p, int start, int end) {
-  const double *restrict hinv = p->hinv, *restrict vsig = p->vsig;
-  const double *restrict a = p->a;
-  const int *restrict type = p->type;
+timestep_rates_of_arrays(const int *restrict type, const double *restrict vsig,
+                         const double *restrict a, const double *restrict hinv,
+                         int len) {
   double signal_max = 0.0, force_max = 0.0;
 #pragma omp simd reduction(max : signal_max, force_max)
-  for (int i = start; i < end; i++) {
+  for (int i = 0; i < len; i++) {
     /* 0 (or NaN) for a boundary particle: never above a rate >= 0. A
      * product, not a condition, so that the loop vectorises. */
     const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
@@ -37,6 +36,13 @@ timestep_rates_of(const struct particles *p, int start, int end) {
   }
   const struct timestep_rates r = {signal_max, force_max};
   return r;
+}
+
+/* The rates of particles [start, end) of p. */
+static inline struct timestep_rates
+timestep_rates_of(const struct particles *p, int start, int end) {
+  return timestep_rates_of_arrays(p->type + start, p->vsig + start,
+                                  p->a + start, p->hinv + start, end - start);
 }
 
 static inline struct timestep_rates
