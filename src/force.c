@@ -18,6 +18,10 @@ struct force_constants {
   double beta;    /* viscosity beta, eq. (9) */
   int gradh;      /* 1: P / (Omega rho^2), else Omega = 1 */
   struct eos_law eos; /* the equation of state */
+  /* 1: every particle has alpha = the parameter alpha (avswitch = none),
+   * and the alpha array is not read */
+  int alpha_constant;
+  double alpha;
 };
 
 /* One particle as the pair terms see it: its state, its P and cs from the
@@ -28,6 +32,7 @@ struct force_particle {
   double x, v, m, hinv, cs;
   double dw_norm;     /* sigma / h^2: dW/dr = dw_norm f'(q) */
   double alpha_cs;    /* alpha cs of eq. (9) */
+  double signal_cs;   /* max(alpha, 1) cs: the timestep's (timestep.h) */
   double Prho2;       /* P / (Omega rho^2), eqs. (2) and (10) */
   double half_rhoinv; /* 1 / (2 rho), the factor of q / rho^2 in eq. (8) */
 };
@@ -55,7 +60,9 @@ force_particle_of(const struct force_constants *c, const struct force_arrays *a,
   f.hinv = a->hinv[j];
   f.cs = eos_law_sound_speed(c->eos, a->rho[j], a->u[j]);
   f.dw_norm = c->norm * a->hinv[j] * a->hinv[j];
-  f.alpha_cs = a->alpha[j] * f.cs;
+  const double alpha = c->alpha_constant ? c->alpha : a->alpha[j];
+  f.alpha_cs = alpha * f.cs;
+  f.signal_cs = timestep_signal_alpha(alpha) * f.cs;
   f.Prho2 = P * rhoinv * rhoinv;
   if (c->gradh)
     f.Prho2 /= a->omega[j]; /* Omega = 1 exactly in the spec's scheme */
@@ -118,7 +125,7 @@ KERNEL_INLINE void pair_terms_add(struct pair_terms *sum,
  * particles' cs and 1/rho. */
 struct force_block {
   int start, end;
-  double cs[STENCIL_BLOCK], rhoinv[STENCIL_BLOCK];
+  double cs[STENCIL_BLOCK], signal_cs[STENCIL_BLOCK], rhoinv[STENCIL_BLOCK];
   double a[STENCIL_BLOCK];
   double dudt[STENCIL_BLOCK];
   double divv[STENCIL_BLOCK];
@@ -150,21 +157,25 @@ enum { FORCE_KMAX = 4, FORCE_WINDOW = STENCIL_BLOCK + 2 * FORCE_KMAX };
 struct force_window {
   int first;
   double cs[FORCE_WINDOW], dw_norm[FORCE_WINDOW], alpha_cs[FORCE_WINDOW];
-  double Prho2[FORCE_WINDOW], half_rhoinv[FORCE_WINDOW];
+  double signal_cs[FORCE_WINDOW], Prho2[FORCE_WINDOW];
+  double half_rhoinv[FORCE_WINDOW];
 };
 
-/* The window of one case of the equation of state and of grad-h, given
- * as constants: the loop then does only its own case's work (a masked
- * division or square root costs a vector unit as much as a done one). */
+/* The window of one case of grad-h, of the equation of state and of
+ * alpha, given as constants: the loop then does only its own case's work
+ * (a masked division or square root costs a vector unit as much as a done
+ * one) and reads only the arrays it needs. */
 KERNEL_INLINE void force_window_fill_as(const struct force_constants *c,
                                         const struct force_arrays *arrays,
                                         int first, int len,
                                         struct force_window *restrict w,
-                                        int gradh, int adiabatic) {
+                                        int gradh, int adiabatic,
+                                        int alpha_constant) {
   struct force_constants constants = *c;
   const struct force_arrays in = *arrays; /* both in registers */
   constants.gradh = gradh;
   constants.eos.adiabatic = adiabatic;
+  constants.alpha_constant = alpha_constant;
   w->first = first;
 #pragma omp simd
   for (int s = 0; s < len; s++) {
@@ -172,6 +183,7 @@ KERNEL_INLINE void force_window_fill_as(const struct force_constants *c,
     w->cs[s] = f.cs;
     w->dw_norm[s] = f.dw_norm;
     w->alpha_cs[s] = f.alpha_cs;
+    w->signal_cs[s] = f.signal_cs;
     w->Prho2[s] = f.Prho2;
     w->half_rhoinv[s] = f.half_rhoinv;
   }
@@ -181,14 +193,17 @@ static void force_window_fill(const struct force_constants *c,
                               const struct force_arrays *arrays, int first,
                               int len, struct force_window *restrict w) {
   const int gradh = c->gradh != 0, adiabatic = c->eos.adiabatic != 0;
-  if (gradh && adiabatic)
-    force_window_fill_as(c, arrays, first, len, w, 1, 1);
-  else if (gradh)
-    force_window_fill_as(c, arrays, first, len, w, 1, 0);
-  else if (adiabatic)
-    force_window_fill_as(c, arrays, first, len, w, 0, 1);
-  else
-    force_window_fill_as(c, arrays, first, len, w, 0, 0);
+  const int alpha_constant = c->alpha_constant != 0;
+  switch (4 * gradh + 2 * adiabatic + alpha_constant) {
+  case 0: force_window_fill_as(c, arrays, first, len, w, 0, 0, 0); break;
+  case 1: force_window_fill_as(c, arrays, first, len, w, 0, 0, 1); break;
+  case 2: force_window_fill_as(c, arrays, first, len, w, 0, 1, 0); break;
+  case 3: force_window_fill_as(c, arrays, first, len, w, 0, 1, 1); break;
+  case 4: force_window_fill_as(c, arrays, first, len, w, 1, 0, 0); break;
+  case 5: force_window_fill_as(c, arrays, first, len, w, 1, 0, 1); break;
+  case 6: force_window_fill_as(c, arrays, first, len, w, 1, 1, 0); break;
+  default: force_window_fill_as(c, arrays, first, len, w, 1, 1, 1);
+  }
 }
 
 /* Particle j, from the arrays and the window. */
@@ -196,11 +211,11 @@ KERNEL_INLINE struct force_particle
 force_window_get(const struct force_arrays *a, const struct force_window *w,
                  int j) {
   const int s = j - w->first;
-  const struct force_particle f = {a->x[j],        a->v[j],
-                                   a->m[j],        a->hinv[j],
-                                   w->cs[s],       w->dw_norm[s],
-                                   w->alpha_cs[s], w->Prho2[s],
-                                   w->half_rhoinv[s]};
+  const struct force_particle f = {a->x[j],         a->v[j],
+                                   a->m[j],         a->hinv[j],
+                                   w->cs[s],        w->dw_norm[s],
+                                   w->alpha_cs[s],  w->signal_cs[s],
+                                   w->Prho2[s],     w->half_rhoinv[s]};
   return f;
 }
 
@@ -218,6 +233,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
   double *restrict a = blk->a, *restrict dudt = blk->dudt;
   double *restrict divv = blk->divv, *restrict mu = blk->mu;
   double *restrict cs = blk->cs, *restrict rhoinv = blk->rhoinv;
+  double *restrict signal_cs = blk->signal_cs;
   const int s = blk->start;
 #pragma omp simd
   for (int i = from; i < to; i++) {
@@ -236,6 +252,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
     divv[i - s] = sum.divv;
     mu[i - s] = sum.mu;
     cs[i - s] = pi.cs;
+    signal_cs[i - s] = pi.signal_cs;
     rhoinv[i - s] = 2.0 * pi.half_rhoinv; /* 1/rho: 2 (1/2 rho) is exact */
   }
 }
@@ -267,6 +284,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
     }
     force_block_put(blk, i - blk->start, &sum);
     blk->cs[i - blk->start] = pi.cs;
+    blk->signal_cs[i - blk->start] = pi.signal_cs;
     blk->rhoinv[i - blk->start] = 2.0 * pi.half_rhoinv;
   }
 }
@@ -351,8 +369,13 @@ KERNEL_INLINE void force_of_kernel(kernel_slope df,
  * vectorised loops). */
 static void force_of(const struct params *par, const struct particles *p,
                      int K, struct force_block *blk) {
-  const struct force_constants c = {kernel_info(p->kernel)->norm, p->support,
-                                    par->beta, par->gradh, eos_law_of(par)};
+  const struct force_constants c = {kernel_info(p->kernel)->norm,
+                                    p->support,
+                                    par->beta,
+                                    par->gradh,
+                                    eos_law_of(par),
+                                    par->avswitch == AVSWITCH_NONE,
+                                    par->alpha};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
     force_of_kernel(kernel_quintic_df, &c, p, K, blk);
@@ -420,8 +443,7 @@ static void force_block_store(const struct params *par, struct particles *p,
   const int s = blk->start, len = blk->end - blk->start;
   const double beta_dt = timestep_signal_beta(par->beta);
   const int *restrict type = p->type + s;
-  const double *restrict cs = blk->cs;
-  const double *restrict alpha = p->alpha + s;
+  const double *restrict cs = blk->cs, *restrict signal_cs = blk->signal_cs;
   double *restrict a = p->a + s, *restrict dudt = p->dudt + s;
   double vsig_scratch[STENCIL_BLOCK], divv_scratch[STENCIL_BLOCK];
   double *restrict vsig = store_all ? p->vsig + s : vsig_scratch;
@@ -429,11 +451,10 @@ static void force_block_store(const struct params *par, struct particles *p,
 #pragma omp simd
   for (int k = 0; k < len; k++) {
     const double gas = type[k] == PARTICLE_GAS ? 1.0 : 0.0;
-    const double alpha_dt = timestep_signal_alpha(alpha[k]);
     const double mu = blk->mu[k];
     a[k] = gas > 0.0 ? blk->a[k] : 0.0;
     dudt[k] = gas > 0.0 ? blk->dudt[k] : 0.0;
-    vsig[k] = mu < 0.0 ? alpha_dt * cs[k] - beta_dt * mu : cs[k];
+    vsig[k] = mu < 0.0 ? signal_cs[k] - beta_dt * mu : cs[k];
     divv[k] = -blk->divv[k] * blk->rhoinv[k];
   }
   p->timestep_rates[s / STENCIL_BLOCK] =
