@@ -71,10 +71,10 @@ static void density_measure_gaps(const struct particles *p,
   const double *restrict x = p->x;
   const int first = from - K, offset = K - blk->start;
   for (int k = 1; k <= K; k++) {
-    double *restrict gap = blk->gap[k - 1] + offset;
+    double *restrict gap = blk->gap[k - 1];
 #pragma omp simd
     for (int j = first; j < to; j++)
-      gap[j] = x[j + k] - x[j];
+      gap[j + offset] = x[j + k] - x[j]; /* j + offset >= 0 */
   }
   blk->gap_width = K;
 }
