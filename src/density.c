@@ -465,12 +465,32 @@ static int density_solve_gradh(const struct params *par, int periodic,
   return -1;
 }
 
+int density_blockwise(const struct params *par, int periodic) {
+  return !par->gradh && !periodic;
+}
+
+void density_block(const struct params *par, struct particles *p, int b,
+                   density_finish_fn finish) {
+  if (par->varh)
+    density_block_compute(par, par->hfac, p, b, par->nh_iter, 1, finish);
+  else
+    density_block_compute(par, 0.0, p, b, 1, 0, finish);
+}
+
+void density_pair_widths(struct particles *p) {
+  stencil_pair_widths(p->gather_width, stencil_blocks(p->n), p->pair_width);
+}
+
 int density_compute(const struct params *par, int periodic,
                     struct particles *p, density_finish_fn finish) {
   if (par->gradh)
     return density_solve_gradh(par, periodic, p, finish);
-  if (par->varh && !periodic) {
-    density_blocks(par, par->hfac, p, par->nh_iter, 1, finish);
+  if (density_blockwise(par, periodic)) {
+    const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+    for (int b = 0; b < nblocks; b++)
+      density_block(par, p, b, finish);
+    density_pair_widths(p);
     return 0;
   }
   /* With periodic ghosts, each sweep needs the ghosts chosen anew for the

@@ -26,6 +26,65 @@ void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
     p->alpha[i] = par->alpha;
 }
 
+/* Block b's pair loop in the sweep, with its pair width from its
+ * neighbours' gather widths; none if that is wider than a block (it would
+ * reach blocks whose density may not be done: the sweep does it again). */
+static void sweep_force(const struct params *par, struct particles *p, int b,
+                        enum force_store store) {
+  p->pair_width[b] =
+      stencil_pair_width_near(p->gather_width, stencil_blocks(p->n), b);
+  if (p->pair_width[b] <= STENCIL_BLOCK)
+    force_block(par, p, b, store);
+}
+
+/* The widest gather width of any block. */
+static int widest_gather(const struct particles *p) {
+  int widest = 0;
+  for (int b = 0; b < stencil_blocks(p->n); b++)
+    widest = p->gather_width[b] > widest ? p->gather_width[b] : widest;
+  return widest;
+}
+
+/* Density and the pair loop in one sweep over the blocks (when density is
+ * blockwise), so that a block's pair loop reads the x, m, 1/h and rho
+ * that the density of it and its neighbours has just left in cache. Each
+ * thread takes a run of blocks [first, stop): the density of its first
+ * and last block first (the neighbours of other threads' runs), then the
+ * others in order with the pair loop one block behind. Every block's
+ * numbers are those of the two separate passes, on any number of
+ * threads. The pair widths from the neighbours only are right while no
+ * gather width exceeds a block; else the pair loop is done again with the
+ * widths of all blocks (rare: h changing by a factor of about 100). */
+static void density_force_sweep(const struct params *par, struct particles *p,
+                                enum force_store store) {
+  const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
+  {
+    const int threads = parallel_threads(), t = parallel_thread();
+    const int first = (int)((long)nblocks * t / threads);
+    const int stop = (int)((long)nblocks * (t + 1) / threads);
+    if (stop > first)
+      density_block(par, p, first, after_density);
+    if (stop - 1 > first)
+      density_block(par, p, stop - 1, after_density);
+#pragma omp barrier
+    int next = first; /* the next block of the pair loop */
+    for (int b = first + 1; b < stop - 1; b++) {
+      density_block(par, p, b, after_density);
+      sweep_force(par, p, next++, store); /* block b - 1 */
+    }
+    while (next < stop)
+      sweep_force(par, p, next++, store);
+  }
+  if (widest_gather(p) > STENCIL_BLOCK) {
+    density_pair_widths(p);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+    for (int b = 0; b < nblocks; b++)
+      force_block(par, p, b, store);
+  }
+  force_finish(par, p, store);
+}
+
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store) {
   p->kernel = par->kernel;
@@ -33,6 +92,10 @@ int derivs(const struct params *par, const struct problem *prob,
   if (prob->periodic)
     ghosts_wrap(p, par->xmin, par->xmax);
   particles_sort(p);
+  if (density_blockwise(par, prob->periodic) && p->nghost == 0) {
+    density_force_sweep(par, p, store); /* (1), (7), then (2), (8)-(10) */
+    return 0;
+  }
   if (density_compute(par, prob->periodic, p, after_density) != 0) /* (1), (7) */
     return -1;
   if (prob->periodic)

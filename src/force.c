@@ -490,16 +490,29 @@ static void switch_rates(const struct params *par, struct particles *p) {
   }
 }
 
+/* 1 if vsig and div v go to their arrays: the switches read vsig (cd10)
+ * and div v (both) every step. */
+static int force_stores_all(const struct params *par, enum force_store store) {
+  return store == FORCE_STORE_ALL || par->avswitch != AVSWITCH_NONE;
+}
+
+void force_block(const struct params *par, struct particles *p, int b,
+                 enum force_store store) {
+  force_block_compute(par, p, b, force_stores_all(par, store));
+}
+
+void force_finish(const struct params *par, struct particles *p,
+                  enum force_store store) {
+  p->vsig_divv_current = force_stores_all(par, store);
+  if (par->avswitch == AVSWITCH_MM97)
+    switch_rates(par, p);
+}
+
 void force_compute(const struct params *par, struct particles *p,
                    enum force_store store) {
   const int nblocks = stencil_blocks(p->n);
-  /* the switches read vsig (cd10) and div v (both) every step */
-  const int store_all =
-      store == FORCE_STORE_ALL || par->avswitch != AVSWITCH_NONE;
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++)
-    force_block_compute(par, p, b, store_all);
-  p->vsig_divv_current = store_all;
-  if (par->avswitch == AVSWITCH_MM97)
-    switch_rates(par, p);
+    force_block(par, p, b, store);
+  force_finish(par, p, store);
 }

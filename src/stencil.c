@@ -98,3 +98,10 @@ void stencil_pair_widths(const int *gather_width, int nblocks,
     pair_width[b] = K;
   }
 }
+
+int stencil_pair_width_near(const int *gather_width, int nblocks, int b) {
+  const int lo = max_int(b - 1, 0), hi = min_int(b + 2, nblocks);
+  int pair_width[3];
+  stencil_pair_widths(gather_width + lo, hi - lo, pair_width);
+  return pair_width[b - lo];
+}

@@ -27,4 +27,14 @@ typedef void (*density_finish_fn)(const struct params *par,
 int density_compute(const struct params *par, int periodic,
                     struct particles *p, density_finish_fn finish);
 
+/* 1 if density_compute is one pass of independent blocks (no grad-h, no
+ * periodic ghosts): then density_block(b) for every block b of
+ * STENCIL_BLOCK particles, in any order, then density_pair_widths, is
+ * the same. */
+int density_blockwise(const struct params *par, int periodic);
+void density_block(const struct params *par, struct particles *p, int b,
+                   density_finish_fn finish);
+/* p->pair_width of every block, from the gather widths of all. */
+void density_pair_widths(struct particles *p);
+
 #endif

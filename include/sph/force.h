@@ -22,4 +22,13 @@ enum force_store { FORCE_STORE_RATES = 0, FORCE_STORE_ALL = 1 };
 void force_compute(const struct params *par, struct particles *p,
                    enum force_store store);
 
+/* force_compute in parts: force_block for every block b of STENCIL_BLOCK
+ * real particles (in any order, each once its neighbours' density is
+ * known), then force_finish (the mm97 switch's rates, which need every
+ * block's div v). */
+void force_block(const struct params *par, struct particles *p, int b,
+                 enum force_store store);
+void force_finish(const struct params *par, struct particles *p,
+                  enum force_store store);
+
 #endif

@@ -7,4 +7,15 @@
 
 #define PARALLEL_MIN_PARTICLES 4096
 
+/* The threads of the parallel region the caller is in, and its own
+ * number among them (1 and 0 outside one, or without OpenMP). */
+#ifdef _OPENMP
+#include <omp.h>
+static inline int parallel_threads(void) { return omp_get_num_threads(); }
+static inline int parallel_thread(void) { return omp_get_thread_num(); }
+#else
+static inline int parallel_threads(void) { return 1; }
+static inline int parallel_thread(void) { return 0; }
+#endif
+
 #endif

@@ -45,4 +45,10 @@ int stencil_half_width(const double *x, int n, int start, int end,
 void stencil_pair_widths(const int *gather_width, int nblocks,
                          int *pair_width);
 
+/* The pair half-width of block b from the gather widths of b and its
+ * neighbours b - 1 and b + 1 only: what stencil_pair_widths gives when no
+ * block's gather width exceeds STENCIL_BLOCK (no farther block reaches
+ * then). */
+int stencil_pair_width_near(const int *gather_width, int nblocks, int b);
+
 #endif
