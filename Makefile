@@ -57,6 +57,7 @@ help:
 	@echo "  make modern           the spec scheme beside gradh = 1 (and the best options)"
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
+	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
 	@echo "  make fuzz             libFuzzer on the parameter parser (FUZZ_SECONDS=60)"
 	@echo "  make asan             every C test and the pytest suite under ASan + UBSan"
 	@echo "  make valgrind         valgrind --error-exitcode=1 on short runs"
@@ -299,6 +300,14 @@ valgrind: | $(HARDEN_STAMP)
 .PHONY: bench
 bench: $(BIN)/sph1d | $(DEPS_STAMP)
 	$(PY) scripts/bench.py $(BENCH_ARGS)
+
+# The machine's floating-point throughput on 2 threads against 1.
+.PHONY: bench-fp
+bench-fp: $(BUILD)/fp_throughput
+	OMP_WAIT_POLICY=passive $(BUILD)/fp_throughput
+
+$(BUILD)/fp_throughput: scripts/fp_throughput.c | $(BUILD)
+	$(CC) -std=c99 -O2 $(ARCH) $(OPENMP) $< -o $@
 
 .PHONY: wave wave-convergence wave-viscosity
 wave: $(WAVE_FIGS)
