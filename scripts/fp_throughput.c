@@ -26,11 +26,17 @@ static double chains(long iterations) {
   return total;
 }
 
-static double seconds_on(int threads, long iterations, double *check) {
+/* The time of the loop on threads threads; *ran: how many did run. */
+static double seconds_on(int threads, long iterations, double *check,
+                         int *ran) {
   const double t0 = omp_get_wtime();
   double total = 0.0;
 #pragma omp parallel num_threads(threads) reduction(+ : total)
-  total += chains(iterations);
+  {
+#pragma omp single
+    *ran = omp_get_num_threads();
+    total += chains(iterations);
+  }
   *check = total;
   return omp_get_wtime() - t0;
 }
@@ -38,8 +44,14 @@ static double seconds_on(int threads, long iterations, double *check) {
 int main(void) {
   const long iterations = 40000000L;
   double check1, check2;
-  const double one = seconds_on(1, iterations, &check1);
-  const double two = seconds_on(2, iterations, &check2);
+  int ran1, ran2;
+  const double one = seconds_on(1, iterations, &check1, &ran1);
+  const double two = seconds_on(2, iterations, &check2, &ran2);
+  if (ran1 != 1 || ran2 != 2) {
+    fprintf(stderr, "fp_throughput: ran on %d and %d threads, not 1 and 2\n",
+            ran1, ran2);
+    return 1;
+  }
   printf("1 thread: %.3f s, 2 threads: %.3f s (each the same work): "
          "2 threads do %.2fx the work per second of 1 (checks %g, %g)\n",
          one, two, 2.0 * one / two, check1, check2);

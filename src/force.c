@@ -81,9 +81,12 @@ struct pair_terms {
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
  * dW(h_i), dW(h_j) and v_ab . r_hat. rhat is the sign of x_i - x_j, +1 or
  * -1: the stencil loops know it from the order of the particles (j < i
- * lies to the left, and so does a j at the same x), and with it a
- * constant, r and v_ab . r_hat are each one subtraction and the signs
- * fold. Branch-free, so that the loops that inline it vectorise. */
+ * lies to the left), and with it a constant, r and v_ab . r_hat are each
+ * one subtraction and the signs fold. At r = 0 (two particles at the same
+ * x) the lower index counts as the left one, so the pair is seen alike
+ * from both sides; dW(0) = 0, so only the approach mu (the timestep's
+ * signal speed, the cd10 switch) depends on that choice. Branch-free, so
+ * that the loops that inline it vectorise. */
 KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
                                            const struct force_constants *c,
                                            const struct force_particle *i,
@@ -244,7 +247,8 @@ KERNEL_INLINE void force_interior(kernel_slope df,
       if (k == 0)
         continue;
       const struct force_particle pj = force_window_get(arrays, w, i + k);
-      const struct pair_terms t = force_pair(df, c, &pi, &pj, k < 0 ? 1.0 : -1.0);
+      const double rhat = k < 0 ? 1.0 : -1.0; /* i + k lies to the left */
+      const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
       pair_terms_add(&sum, &t);
     }
     a[i - s] = sum.a;
@@ -279,7 +283,8 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
           (r * p->hinv[i] >= c->support && r * p->hinv[j] >= c->support))
         continue;
       const struct force_particle pj = force_particle_of(c, &arrays, j);
-      const struct pair_terms t = force_pair(df, c, &pi, &pj, j < i ? 1.0 : -1.0);
+      const double rhat = j < i ? 1.0 : -1.0;
+      const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
       pair_terms_add(&sum, &t);
     }
     force_block_put(blk, i - blk->start, &sum);

@@ -11,8 +11,8 @@
  * or 0 for an array left to calloc (one too small, or too large to size,
  * for which calloc returns NULL). */
 static size_t mapped_bytes(size_t count, size_t size) {
-  if (size != 0 && count > (SIZE_MAX - MEMORY_HUGE_PAGE) / size)
-    return 0;
+  if (size != 0 && count > (SIZE_MAX - 2 * (size_t)MEMORY_HUGE_PAGE) / size)
+    return 0; /* room to round up, and for map_aligned's extra page */
   const size_t bytes = count * size;
   if (bytes < MEMORY_HUGE_PAGE)
     return 0;

@@ -301,7 +301,6 @@ static int write_snapshot_now(struct run_state *r, const char *stem,
   return io_write_snapshot(&s, stem, index);
 }
 
-/* Leaves the state at a numerical failure in crash_NNNNN.h5. */
 /* NaN for each particle's vsig and div v if the last step did not store
  * them (force_compute): a crash file shows no value of an earlier step. */
 static void mark_unstored(struct particles *p) {
@@ -311,6 +310,7 @@ static void mark_unstored(struct particles *p) {
     p->vsig[i] = p->divv[i] = NAN;
 }
 
+/* Leaves the state at a numerical failure in crash_NNNNN.h5. */
 static void write_crash(struct run_state *r) {
   mark_unstored(&r->p);
   if (write_snapshot(r, "crash", r->next_snapshot) == 0)
@@ -430,10 +430,12 @@ static int evolve(struct run_state *r) {
               dt, r->step, r->t);
       return -1;
     }
-    /* vsig and div v are stored when a snapshot follows the step, and
-     * while the timestep is below the stall floor (the crash file of a
-     * stall shows the signal speeds that set it) */
-    const int last = r->par->maxsteps > 0 && r->steps_run + 1 >= r->par->maxsteps;
+    /* vsig and div v are stored when a snapshot follows the step (at an
+     * output time, or the last step of maxsteps), and while the timestep
+     * is below the stall floor (the crash file of a stall shows the
+     * signal speeds that set it) */
+    const int last =
+        r->par->maxsteps > 0 && r->steps_run + 1 >= r->par->maxsteps;
     const enum force_store store = lands || last || tiny_steps > 0
                                        ? FORCE_STORE_ALL
                                        : FORCE_STORE_RATES;

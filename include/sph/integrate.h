@@ -13,7 +13,10 @@
  * approaching neighbours b: the signal speed of eq. (9) with alpha' =
  * max(alpha, 1) and beta' = max(beta, 2), so that it never falls below cs
  * and still counts approaching particles when the viscosity is off. The
- * second term is the force condition. */
+ * second term is the force condition. It reads p->vsig, so it is for a
+ * state whose vsig is stored (p->vsig_divv_current: after the set-up's
+ * derivs, or a restart); the steps take their next timestep from the
+ * pair loop's rates instead (step_checks.dt_cfl). */
 double integrate_timestep(const struct params *par, const struct particles *p);
 
 /* One leapfrog step of length dt (eqs. 3-6), with u advanced like v:
