@@ -318,6 +318,10 @@ static void density_block_compute(const struct params *par, double hfac,
     finish(par, p, blk.start, blk.end);
 }
 
+void density_pair_widths(struct particles *p) {
+  stencil_pair_widths(p->gather_width, stencil_blocks(p->n), p->pair_width);
+}
+
 static void density_blocks(const struct params *par, double hfac,
                            struct particles *p, int iterations, int update_h,
                            density_finish_fn finish) {
@@ -325,7 +329,7 @@ static void density_blocks(const struct params *par, double hfac,
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++)
     density_block_compute(par, hfac, p, b, iterations, update_h, finish);
-  stencil_pair_widths(p->gather_width, nblocks, p->pair_width);
+  density_pair_widths(p);
 }
 
 void density_sum(struct particles *p) {
@@ -358,7 +362,7 @@ static void density_measure_widths(const struct params *par,
     if (finish)
       finish(par, p, start, end);
   }
-  stencil_pair_widths(p->gather_width, nblocks, p->pair_width);
+  density_pair_widths(p);
 }
 
 /* ---- gradh = 1: h and rho solved together (Price 2012, sec. 2.3) ---- */
@@ -469,16 +473,24 @@ int density_blockwise(const struct params *par, int periodic) {
   return !par->gradh && !periodic;
 }
 
-void density_block(const struct params *par, struct particles *p, int b,
-                   density_finish_fn finish) {
-  if (par->varh)
-    density_block_compute(par, par->hfac, p, b, par->nh_iter, 1, finish);
-  else
-    density_block_compute(par, 0.0, p, b, 1, 0, finish);
+/* The one pass of a blockwise density: with varh, nh_iter iterations of
+ * (7) then (1); else (1) once with the h the particles have. */
+struct density_pass {
+  double hfac;
+  int iterations, update_h;
+};
+
+static struct density_pass blockwise_pass(const struct params *par) {
+  const struct density_pass varh = {par->hfac, par->nh_iter, 1};
+  const struct density_pass fixed = {0.0, 1, 0};
+  return par->varh ? varh : fixed;
 }
 
-void density_pair_widths(struct particles *p) {
-  stencil_pair_widths(p->gather_width, stencil_blocks(p->n), p->pair_width);
+void density_block(const struct params *par, struct particles *p, int b,
+                   density_finish_fn finish) {
+  const struct density_pass pass = blockwise_pass(par);
+  density_block_compute(par, pass.hfac, p, b, pass.iterations, pass.update_h,
+                        finish);
 }
 
 int density_compute(const struct params *par, int periodic,
@@ -486,11 +498,8 @@ int density_compute(const struct params *par, int periodic,
   if (par->gradh)
     return density_solve_gradh(par, periodic, p, finish);
   if (density_blockwise(par, periodic)) {
-    const int nblocks = stencil_blocks(p->n);
-#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
-    for (int b = 0; b < nblocks; b++)
-      density_block(par, p, b, finish);
-    density_pair_widths(p);
+    const struct density_pass pass = blockwise_pass(par);
+    density_blocks(par, pass.hfac, p, pass.iterations, pass.update_h, finish);
     return 0;
   }
   /* With periodic ghosts, each sweep needs the ghosts chosen anew for the

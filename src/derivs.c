@@ -37,14 +37,6 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
     force_block(par, p, b, store);
 }
 
-/* The widest gather width of any block. */
-static int widest_gather(const struct particles *p) {
-  int widest = 0;
-  for (int b = 0; b < stencil_blocks(p->n); b++)
-    widest = p->gather_width[b] > widest ? p->gather_width[b] : widest;
-  return widest;
-}
-
 /* Density and the pair loop in one sweep over the blocks (when density is
  * blockwise), so that a block's pair loop reads the x, m, 1/h and rho
  * that the density of it and its neighbours has just left in cache. Each
@@ -76,7 +68,7 @@ static void density_force_sweep(const struct params *par, struct particles *p,
     while (next < stop)
       sweep_force(par, p, next++, store);
   }
-  if (widest_gather(p) > STENCIL_BLOCK) {
+  if (stencil_widest(p->gather_width, nblocks) > STENCIL_BLOCK) {
     density_pair_widths(p);
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
     for (int b = 0; b < nblocks; b++)

@@ -79,11 +79,16 @@ int stencil_half_width(const double *x, int n, int start, int end,
  * block) or through h_j (then |i - j| <= gather_width of j's block). A
  * block at index distance gap from block b matters only if its width
  * reaches that far. */
-void stencil_pair_widths(const int *gather_width, int nblocks,
-                         int *pair_width) {
+int stencil_widest(const int *gather_width, int nblocks) {
   int widest = 0;
   for (int c = 0; c < nblocks; c++)
     widest = max_int(widest, gather_width[c]);
+  return widest;
+}
+
+void stencil_pair_widths(const int *gather_width, int nblocks,
+                         int *pair_width) {
+  const int widest = stencil_widest(gather_width, nblocks);
   for (int b = 0; b < nblocks; b++) {
     int K = gather_width[b];
     for (int d = 1; b - d >= 0 || b + d < nblocks; d++) {

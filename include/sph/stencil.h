@@ -45,6 +45,9 @@ int stencil_half_width(const double *x, int n, int start, int end,
 void stencil_pair_widths(const int *gather_width, int nblocks,
                          int *pair_width);
 
+/* The largest of the nblocks gather widths (0 for none). */
+int stencil_widest(const int *gather_width, int nblocks);
+
 /* The pair half-width of block b from the gather widths of b and its
  * neighbours b - 1 and b + 1 only: what stencil_pair_widths gives when no
  * block's gather width exceeds STENCIL_BLOCK (no farther block reaches
