@@ -55,7 +55,7 @@ struct particles {
    * (derivs_state_healthy, done by the density step as it makes them). */
   int *state_healthy;
   /* Per block: the timestep's rates of its gas particles (timestep.h),
-   * recorded by the pair loop with vsig and a. */
+   * recorded by the pair loop as it makes vsig and a (stored or not). */
   struct timestep_rates *timestep_rates;
 };
 

@@ -2,7 +2,7 @@
  * vsig / h and |a| / h, of which dt = ccour min(1 / max(vsig / h),
  * sqrt(1 / max(|a| / h))) (see integrate_timestep). The rates of a range
  * of particles combine with those of others by max, in any order: the
- * pair loop records them per block as it stores vsig and a, and the end
+ * pair loop records them per block as it makes vsig and a, and the end
  * of the step combines the blocks. */
 #ifndef SPH_TIMESTEP_H
 #define SPH_TIMESTEP_H
