@@ -6,6 +6,7 @@
 
 void ghosts_wrap(struct particles *p, double xmin, double xmax) {
   const double length = xmax - xmin;
+  p->x_in_order = 0; /* a wrapped particle changes places */
   for (int i = 0; i < p->n; i++) {
     if (p->x[i] >= xmax)
       p->x[i] -= length;

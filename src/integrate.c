@@ -102,16 +102,16 @@ static void swap_rates(struct particles *p, int evolve_alpha) {
     swap_arrays(&p->dalpha, &p->dalpha0);
 }
 
-/* The predictor (3), (4), for u and alpha as for v. */
-static void integrate_predict(struct particles *p, double dt, int evolve_u,
-                              int evolve_alpha) {
-  const int n = p->n;
+/* The predictor (3), (4) of particles [start, end), for u and alpha as
+ * for v. */
+static void predict_range(struct particles *p, double dt, int evolve_u,
+                          int evolve_alpha, int start, int end) {
   double *restrict x = p->x, *restrict v = p->v, *restrict u = p->u;
   double *restrict alpha = p->alpha;
   const double *restrict a = p->a, *restrict dudt = p->dudt;
   const double *restrict dalpha = p->dalpha;
-#pragma omp parallel for simd schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+#pragma omp simd
+  for (int i = start; i < end; i++) {
     x[i] += dt * v[i] + 0.5 * dt * dt * a[i]; /* (3) */
     v[i] += dt * a[i];                        /* (4) */
     if (evolve_u)
@@ -119,6 +119,37 @@ static void integrate_predict(struct particles *p, double dt, int evolve_u,
     if (evolve_alpha)
       alpha[i] += dt * dalpha[i];
   }
+}
+
+/* 1 if some x[i] < x[i - 1] for i in (start, end). */
+static int out_of_order(const double *restrict x, int start, int end) {
+  int disorder = 0;
+#pragma omp simd reduction(| : disorder)
+  for (int i = start + 1; i < end; i++)
+    disorder |= x[i] < x[i - 1];
+  return disorder;
+}
+
+/* The predictor over all particles, chunk by chunk, with the check of the
+ * order of x in each chunk while it is in cache (particles_sort then need
+ * not read x again). Returns 1 if x is in order. */
+enum { PREDICT_CHUNK = 4096 };
+
+static int integrate_predict(struct particles *p, double dt, int evolve_u,
+                             int evolve_alpha) {
+  const int n = p->n, nchunks = (n + PREDICT_CHUNK - 1) / PREDICT_CHUNK;
+  int disorder = 0;
+#pragma omp parallel for schedule(static) reduction(| : disorder) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  for (int c = 0; c < nchunks; c++) {
+    const int start = c * PREDICT_CHUNK;
+    const int end = start + PREDICT_CHUNK < n ? start + PREDICT_CHUNK : n;
+    predict_range(p, dt, evolve_u, evolve_alpha, start, end);
+    disorder |= out_of_order(p->x, start, end);
+  }
+  for (int c = 1; c < nchunks; c++) /* the pairs across chunks */
+    disorder |= p->x[c * PREDICT_CHUNK] < p->x[c * PREDICT_CHUNK - 1];
+  return !disorder;
 }
 
 /* The corrector (6) of particles [start, end), for u and alpha as for v. */
@@ -183,7 +214,7 @@ int integrate_step_checked(const struct params *par,
                            struct step_checks *checks) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-  integrate_predict(p, dt, evolve_u, evolve_alpha);
+  p->x_in_order = integrate_predict(p, dt, evolve_u, evolve_alpha);
   swap_rates(p, evolve_alpha);
   if (derivs(par, prob, p, store) != 0) { /* (5); it may reorder them */
     swap_rates(p, evolve_alpha); /* a crash file shows the last rates */

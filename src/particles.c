@@ -116,7 +116,9 @@ static int sorted(const struct particles *p) {
 }
 
 int particles_sort(struct particles *p) {
-  if (sorted(p))
+  const int known_in_order = p->x_in_order;
+  p->x_in_order = 0; /* trusted once: x may move before the next call */
+  if (known_in_order || sorted(p))
     return 0;
   int moved = 0;
   for (int i = 1; i < p->n; i++) {

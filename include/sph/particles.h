@@ -40,6 +40,10 @@ struct particles {
   /* 1 if vsig and divv are of the last derivs call, 0 if it left them as
    * they were (force_compute's FORCE_STORE_RATES: a step with no output) */
   int vsig_divv_current;
+  /* 1 if the predictor found the real particles in order of x as it moved
+   * them: particles_sort trusts it once, then clears it (ghosts_wrap,
+   * which moves particles, clears it too) */
+  int x_in_order;
   double *reach_lo; /* neighbour search helpers (neighbours.c) */
   double *reach_hi;
   int *type; /* enum particle_type */
@@ -67,7 +71,8 @@ void particles_free(struct particles *p);
 void particles_copy(struct particles *p, int dst, int src);
 
 /* Sorts the real particles by x (insertion sort: O(n) when nearly sorted,
- * as they are between steps). Returns how many particles moved. */
+ * as they are between steps), unless x_in_order says they are. Returns
+ * how many particles moved. */
 int particles_sort(struct particles *p);
 
 /* hinv = 1/h for the real particles (after reading a snapshot, which
