@@ -245,6 +245,7 @@ static void inverse_hfac_masses(double hfac, const double *restrict m,
     same = m[k] == m[0] ? same : 0.0;
   if (same > 0.0) {
     const double inv = 1.0 / (hfac * m[0]);
+#pragma omp simd
     for (int k = 0; k < len; k++)
       out[k] = inv;
     return;
