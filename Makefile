@@ -24,7 +24,16 @@ GIT_REV := $(shell git describe --always --dirty --abbrev=12 2>/dev/null || echo
 # x86-64. The pair loops vectorise across particles and -std=c99 keeps gcc
 # from fusing multiply-adds, so results are bitwise the same either way.
 ARCH ?= -march=native -mprefer-vector-width=512
-ALL_CFLAGS = -std=c99 $(CFLAGS) $(ARCH) $(WARN) $(OPENMP) -fno-trapping-math -fno-math-errno -D_POSIX_C_SOURCE=200809L \
+# SCHED: gcc's instruction scheduling before register allocation (off by
+# default on x86-64), with register pressure in mind. The pair loops are
+# bound more by the latency of their chains than by the FP units; with it
+# they interleave the chains, and a step takes about 5 % less time (README,
+# Performance). It reorders instructions only: the results are bitwise the
+# same. Compilers without the flags (clang) get none; `make SCHED=` omits it.
+ifeq ($(origin SCHED), undefined)
+SCHED := $(shell $(CC) -fschedule-insns -fsched-pressure -S -o /dev/null -x c /dev/null 2>/dev/null && echo -fschedule-insns -fsched-pressure)
+endif
+ALL_CFLAGS = -std=c99 $(CFLAGS) $(SCHED) $(ARCH) $(WARN) $(OPENMP) -fno-trapping-math -fno-math-errno -D_POSIX_C_SOURCE=200809L \
              -Iinclude $(HDF5_CFLAGS) $(GSL_CFLAGS) $(EXTRA_CFLAGS)
 LDLIBS = $(HDF5_LIBS) $(GSL_LIBS) -lm
 
