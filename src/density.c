@@ -39,6 +39,12 @@ struct density_block {
    * for the j it needs; gap_width = 0 until they are measured. */
   int gap_width;
   double gap[DENSITY_KMAX][DENSITY_GAPS];
+  /* In the last iteration of (7): the h kept (1 over the trial 1/h) and
+   * 1 over it, for the interior particles [kept_from, kept_to), made in
+   * the loop of (1), where the divider works while the FP units sum; NULL
+   * in the other iterations. */
+  double *h_kept, *hinv_kept;
+  int kept_from, kept_to;
 };
 
 /* |x_i - x_{i+k}| for x sorted: one subtraction, in the order that makes
@@ -79,17 +85,27 @@ static void density_measure_gaps(const struct particles *p,
   blk->gap_width = K;
 }
 
+/* The h kept from the trial 1/h, and 1/h of it (as a restart makes it). */
+KERNEL_INLINE void density_keep(const double *restrict hinv,
+                                double *restrict h_kept,
+                                double *restrict hinv_kept, int b) {
+  h_kept[b] = 1.0 / hinv[b];
+  hinv_kept[b] = 1.0 / h_kept[b];
+}
+
 /* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
  * one loop vectorised across particles (with K a constant, the stencil
  * unrolls), as density_stencil with the distances from the gaps: x_i -
- * x_{i-k} is the gap of i - k, the same subtraction. */
+ * x_{i-k} is the gap of i - k, the same subtraction. With keep, also the
+ * h kept of the same particles (density_keep). */
 KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
                                     struct density_block *blk, int from,
-                                    int to, int K) {
+                                    int to, int K, int keep) {
   density_measure_gaps(p, blk, from, to, K);
   const double *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
   double *restrict sum = blk->sum;
+  double *restrict h_kept = blk->h_kept, *restrict hinv_kept = blk->hinv_kept;
   double(*restrict gap)[DENSITY_GAPS] = blk->gap; /* read only */
   const int s = blk->start, offset = K - s;
 #pragma omp simd
@@ -102,7 +118,24 @@ KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
       total += k == 0 ? m[i] * f(0.0) : m[i + k] * f(r * hinv[i - s]);
     }
     sum[i - s] = total;
+    if (keep)
+      density_keep(hinv, h_kept, hinv_kept, i - s);
   }
+  if (keep) {
+    blk->kept_from = from - s;
+    blk->kept_to = to - s;
+  }
+}
+
+/* density_interior, with the h kept when the block asks for it. */
+KERNEL_INLINE void density_interior_of(kernel_shape f,
+                                       const struct particles *p,
+                                       struct density_block *blk, int from,
+                                       int to, int K) {
+  if (blk->h_kept)
+    density_interior(f, p, blk, from, to, K, 1);
+  else
+    density_interior(f, p, blk, from, to, K, 0);
 }
 
 /* Particles [lo, hi) of the block one by one: each summed over its own
@@ -139,16 +172,16 @@ KERNEL_INLINE void density_offsets(kernel_shape f, const struct particles *p,
   density_cut(f, p, blk, to, e);
   switch (K) { /* the common widths as constants */
   case 1:
-    density_interior(f, p, blk, from, to, 1);
+    density_interior_of(f, p, blk, from, to, 1);
     break;
   case 2:
-    density_interior(f, p, blk, from, to, 2);
+    density_interior_of(f, p, blk, from, to, 2);
     break;
   case 3:
-    density_interior(f, p, blk, from, to, 3);
+    density_interior_of(f, p, blk, from, to, 3);
     break;
   case 4:
-    density_interior(f, p, blk, from, to, 4);
+    density_interior_of(f, p, blk, from, to, 4);
     break;
   default: /* wide stencils: particle by particle */
     density_cut(f, p, blk, from, to);
@@ -290,25 +323,30 @@ static void density_block_compute(const struct params *par, double hfac,
     for (int k = 0; k < len; k++)
       hinv[k] = 1.0 / h[k];
   }
+  double *hinv_out = p->hinv + blk.start;
+  blk.h_kept = blk.hinv_kept = NULL;
+  blk.kept_from = blk.kept_to = 0;
   for (int it = 0; it < iterations; it++) {
     if (it > 0 && update_h) {
 #pragma omp simd
       for (int k = 0; k < len; k++) /* (7) from the last iteration's (1) */
         hinv[k] = norm * hinv[k] * sum[k] * inv_hfac_m[k];
     }
+    if (update_h && it == iterations - 1) { /* this trial's h is kept */
+      blk.h_kept = h;
+      blk.hinv_kept = hinv_out;
+    }
     density_cover(p, &blk);
     density_of(p, &blk);
   }
-  double *hinv_out = p->hinv + blk.start;
 #pragma omp simd
   for (int k = 0; k < len; k++)
     rho[k] = norm * hinv[k] * sum[k]; /* (1) */
-  if (update_h) {
-#pragma omp simd
-    for (int k = 0; k < len; k++) {
-      h[k] = 1.0 / hinv[k];
-      hinv_out[k] = 1.0 / h[k]; /* 1/h of the h kept */
-    }
+  if (update_h) { /* the particles the interior loop did not keep */
+    for (int k = 0; k < blk.kept_from; k++)
+      density_keep(hinv, h, hinv_out, k);
+    for (int k = blk.kept_to; k < len; k++)
+      density_keep(hinv, h, hinv_out, k);
   } else {
 #pragma omp simd
     for (int k = 0; k < len; k++)
