@@ -4,9 +4,12 @@ iterations, EOS, forces with du/dt and viscosity, leapfrog) on the Sod
 problem scaled by the particle spacing, for N = 1e3 .. 1e7 and 1 and 2
 OpenMP threads. Each point is the median of several runs of a fixed number
 of steps; the times come from the core's own run.json (the time loop,
-snapshot writing excluded), the memory from getrusage's peak RSS.
+snapshot writing excluded), the memory from getrusage's peak RSS. The 1-
+and 2-thread runs of a size alternate, and the speed-up is the median of
+the ratios of neighbouring runs: on a shared machine the speed drifts over
+minutes, and runs taken at once see the same drift.
 
-  bench.py [--sizes 1e3 1e4 ...] [--repeats 3] [--out runs/bench]
+  bench.py [--sizes 1e3 1e4 ...] [--repeats 5] [--out runs/bench]
 """
 from __future__ import annotations
 
@@ -50,13 +53,25 @@ def run_once(n: int, threads: int, steps: int, outdir: Path, policy: str,
     return json.loads((outdir / "run.json").read_text())
 
 
-def measure(n: int, threads: int, repeats: int, outdir: Path, policy: str) -> dict:
-    steps = steps_for(n)
-    runs = [run_once(n, threads, steps, outdir, policy) for _ in range(repeats)]
-    ns = [r["ns_per_particle_step"] for r in runs]
-    return {"n": runs[0]["n"], "threads": threads, "steps": steps, "policy": policy,
+def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict:
+    ns = [r["ns_per_particle_step"] for r in n_runs]
+    return {"n": n_runs[0]["n"], "threads": threads, "steps": steps, "policy": policy,
             "ns_per_particle_step": statistics.median(ns), "ns_all": ns,
-            "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in runs)}
+            "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in n_runs)}
+
+
+def measure(n: int, repeats: int, outdir: Path, policy: str) -> tuple[dict, dict, dict]:
+    """repeats runs on 1 thread and on 2, alternating: the two summaries,
+    and the speed-up of each pair of neighbouring runs."""
+    steps = steps_for(n)
+    one, two = [], []
+    for _ in range(repeats):
+        one.append(run_once(n, 1, steps, outdir, policy))
+        two.append(run_once(n, 2, steps, outdir, policy))
+    ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"] for a, b in zip(one, two)]
+    speedup = {"n": one[0]["n"], "median_of_pairs": statistics.median(ratios),
+               "pairs": ratios}
+    return summarise(one, 1, steps, policy), summarise(two, 2, steps, policy), speedup
 
 
 def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
@@ -95,42 +110,48 @@ def plot(results: list[dict], out: Path) -> None:
     plt.close(fig)
 
 
-def table(results: list[dict]) -> str:
+def table(results: list[dict], speedups: list[dict]) -> str:
     lines = [f"{'N':>10} {'1 thread':>10} {'2 threads':>10} {'speed-up':>9} {'B/particle':>11}"]
     for n in sorted({r["n"] for r in results}):
         one = next(r for r in results if r["n"] == n and r["threads"] == 1)
         two = next(r for r in results if r["n"] == n and r["threads"] == 2)
+        speedup = next(s for s in speedups if s["n"] == n)["median_of_pairs"]
         lines.append(f"{n:>10d} {one['ns_per_particle_step']:>10.1f} "
-                     f"{two['ns_per_particle_step']:>10.1f} "
-                     f"{one['ns_per_particle_step'] / two['ns_per_particle_step']:>9.2f} "
+                     f"{two['ns_per_particle_step']:>10.1f} {speedup:>9.2f} "
                      f"{max(one['peak_bytes_per_particle'], two['peak_bytes_per_particle']):>11.0f}")
+    lines.append("(times: medians; speed-up: the median of the ratios of the "
+                 "alternating 1- and 2-thread runs)")
     return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", nargs="+", type=float, default=[1e3, 1e4, 1e5, 1e6, 1e7])
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--policy", default="passive", choices=["passive", "active"])
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
-    results = []
+    results, speedups = [], []
     for n in (int(s) for s in args.sizes):
-        for threads in (1, 2):
-            results.append(measure(n, threads, args.repeats, scratch, args.policy))
-            r = results[-1]
-            print(f"N = {r['n']:>9d}, {threads} thread(s): {r['ns_per_particle_step']:8.1f} "
+        one, two, speedup = measure(n, args.repeats, scratch, args.policy)
+        results += [one, two]
+        speedups.append(speedup)
+        for r in (one, two):
+            print(f"N = {r['n']:>9d}, {r['threads']} thread(s): {r['ns_per_particle_step']:8.1f} "
                   f"ns/particle/step (median of {args.repeats}: "
                   f"{', '.join(f'{x:.1f}' for x in r['ns_all'])})", flush=True)
+        print(f"N = {speedup['n']:>9d}, speed-up of the pairs: "
+              f"{', '.join(f'{x:.2f}' for x in speedup['pairs'])}", flush=True)
     write = snapshot_cost(int(1e6), args.repeats, scratch)
-    summary = {"policy": args.policy, "results": results, "snapshot_1e6": write,
+    summary = {"policy": args.policy, "results": results, "speedups": speedups,
+               "snapshot_1e6": write,
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot(results, args.out)
-    print(table(results))
+    print(table(results, speedups))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
           f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
           f"medians of {args.repeats}: writes "
