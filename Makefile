@@ -67,6 +67,7 @@ help:
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
 	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
+	@echo "  make ab A=REV [B=REV] a step of two revisions, alternating in one process"
 	@echo "  make fuzz             libFuzzer on the parameter parser (FUZZ_SECONDS=60)"
 	@echo "  make asan             every C test and the pytest suite under ASan + UBSan"
 	@echo "  make valgrind         valgrind --error-exitcode=1 on short runs"
@@ -311,6 +312,13 @@ bench: $(BIN)/sph1d | $(DEPS_STAMP)
 	$(PY) scripts/bench.py $(BENCH_ARGS)
 
 # The machine's floating-point throughput on 2 threads against 1.
+# Two revisions' steps alternating in one process (scripts/ab.sh): the
+# way to compare changes of a few per cent on a noisy machine.
+.PHONY: ab
+ab: | $(DEPS_STAMP)
+	@test -n "$(A)" || { echo "make ab: give A=REV (and B=REV, default the work tree)"; exit 2; }
+	bash scripts/ab.sh $(A) $(or $(B),worktree)
+
 .PHONY: bench-fp
 bench-fp: $(BUILD)/fp_throughput
 	OMP_WAIT_POLICY=passive $(BUILD)/fp_throughput

@@ -1,0 +1,60 @@
+/* One side of `make ab` (scripts/ab.sh): the Sod set-up, some steps, and
+ * one timed step. ab.sh builds it with each revision's own library and
+ * prefixes every symbol of that side (A_, B_), so that two revisions run
+ * in one process, their steps alternating. */
+#include "sph/derivs.h"
+#include "sph/integrate.h"
+#include "sph/params.h"
+#include "sph/particles.h"
+#include "sph/problems.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+struct ab_side {
+  struct params par;
+  struct particles p;
+  const struct problem *prob;
+};
+
+static double ab_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* runs/sod.in with dxleft and nmax, set up, then steps steps of the
+ * timestep the run would take. Exits on failure. */
+void *ab_setup(const char *sod, const char *dxleft, const char *nmax,
+               int steps) {
+  struct ab_side *s = calloc(1, sizeof *s);
+  char dx_word[80], nmax_word[80];
+  snprintf(dx_word, sizeof dx_word, "dxleft=%s", dxleft);
+  snprintf(nmax_word, sizeof nmax_word, "nmax=%s", nmax);
+  char *words[] = {dx_word, nmax_word};
+  if (!s || params_load(&s->par, sod, 2, words) != 0)
+    exit(2);
+  s->prob = problems_get(s->par.problem);
+  if (particles_alloc(&s->p, s->par.nmax) != 0 ||
+      s->prob->setup(&s->par, &s->p) < 0 ||
+      derivs(&s->par, s->prob, &s->p, FORCE_STORE_ALL) != 0)
+    exit(3);
+  for (int k = 0; k < steps; k++)
+    if (integrate_step(&s->par, s->prob, &s->p,
+                       integrate_timestep(&s->par, &s->p)) != 0)
+      exit(4);
+  return s;
+}
+
+/* Seconds for one whole step (predictor, density, pair loop, corrector)
+ * of length 0: the state, and so the work, stays the same. */
+double ab_step(void *side) {
+  struct ab_side *s = side;
+  const double t0 = ab_now();
+  if (integrate_step(&s->par, s->prob, &s->p, 0.0) != 0)
+    exit(5);
+  return ab_now() - t0;
+}
+
+int ab_particles(void *side) { return ((struct ab_side *)side)->p.n; }
