@@ -67,6 +67,7 @@ help:
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
 	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
+	@echo "  make bench-clock      the clock under 512-bit, 256-bit and scalar FP adds"
 	@echo "  make ab A=REV [B=REV] a step of two revisions, alternating in one process"
 	@echo "  make fuzz             libFuzzer on the parameter parser (FUZZ_SECONDS=60)"
 	@echo "  make asan             every C test and the pytest suite under ASan + UBSan"
@@ -325,6 +326,17 @@ bench-fp: $(BUILD)/fp_throughput
 
 $(BUILD)/fp_throughput: scripts/fp_throughput.c | $(BUILD)
 	$(CC) -std=c99 -O2 $(ARCH) $(OPENMP) $< -o $@
+
+# The clock under 512-bit, 256-bit and scalar FP adds (scripts/clock_probe.c).
+PROBE_zmm = $(ARCH) -DPROBE_LANES=8
+PROBE_ymm = $(ARCH) -mprefer-vector-width=256 -DPROBE_LANES=4
+PROBE_scalar = $(ARCH) -fno-tree-vectorize -DPROBE_LANES=1
+.PHONY: bench-clock
+bench-clock: $(BUILD)/clock_probe_zmm $(BUILD)/clock_probe_ymm $(BUILD)/clock_probe_scalar
+	@for v in zmm ymm scalar; do $(BUILD)/clock_probe_$$v; done
+
+$(BUILD)/clock_probe_%: scripts/clock_probe.c | $(BUILD)
+	$(CC) -std=c99 -O2 -D_POSIX_C_SOURCE=200809L -fopenmp-simd $(PROBE_$*) -DPROBE_NAME='"$*"' $< -o $@
 
 .PHONY: wave wave-convergence wave-viscosity
 wave: $(WAVE_FIGS)
