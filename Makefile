@@ -312,7 +312,6 @@ valgrind: | $(HARDEN_STAMP)
 bench: $(BIN)/sph1d | $(DEPS_STAMP)
 	$(PY) scripts/bench.py $(BENCH_ARGS)
 
-# The machine's floating-point throughput on 2 threads against 1.
 # Two revisions' steps alternating in one process (scripts/ab.sh): the
 # way to compare changes of a few per cent on a noisy machine.
 .PHONY: ab
@@ -320,6 +319,7 @@ ab: | $(DEPS_STAMP)
 	@test -n "$(A)" || { echo "make ab: give A=REV (and B=REV, default the work tree)"; exit 2; }
 	bash scripts/ab.sh $(A) $(or $(B),worktree)
 
+# The machine's floating-point throughput on 2 threads against 1.
 .PHONY: bench-fp
 bench-fp: $(BUILD)/fp_throughput
 	OMP_WAIT_POLICY=passive $(BUILD)/fp_throughput

@@ -8,7 +8,8 @@
 # Each revision's library is built with its own Makefile and flags, then
 # every symbol of it is prefixed (A_, B_) except those it takes from
 # outside (libc, OpenMP, HDF5, GSL), and both link into one program.
-# AB_N = 1e4 (default) or 1e6; AB_CALLS, AB_STEPS; 1 thread.
+# AB_N = 1e4 (default), 1e5 or 1e6 particles; AB_CALLS steps of each
+# revision timed, after AB_STEPS steps of set-up; 1 thread.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 rev_a=${1:?usage: ab.sh REV_A [REV_B]}
@@ -29,6 +30,10 @@ for side in A B; do
   if [ "$rev" = worktree ]; then
     src=$root
   else
+    if ! git -C "$root" rev-parse --verify --quiet "$rev^{commit}" >/dev/null; then
+      echo "ab.sh: '$rev' is not a revision of $root" >&2
+      exit 2
+    fi
     mkdir -p "$src"
     git -C "$root" archive "$rev" | tar -x -C "$src"
   fi

@@ -18,6 +18,12 @@ struct ab_side {
   const struct problem *prob;
 };
 
+/* Exits saying what failed (the library's own message comes first). */
+static void ab_fail(const char *what) {
+  fprintf(stderr, "ab: %s failed (see the message above)\n", what);
+  exit(4);
+}
+
 static double ab_now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
@@ -34,16 +40,16 @@ void *ab_setup(const char *sod, const char *dxleft, const char *nmax,
   snprintf(nmax_word, sizeof nmax_word, "nmax=%s", nmax);
   char *words[] = {dx_word, nmax_word};
   if (!s || params_load(&s->par, sod, 2, words) != 0)
-    exit(2);
+    ab_fail("the parameters");
   s->prob = problems_get(s->par.problem);
   if (particles_alloc(&s->p, s->par.nmax) != 0 ||
       s->prob->setup(&s->par, &s->p) < 0 ||
       derivs(&s->par, s->prob, &s->p, FORCE_STORE_ALL) != 0)
-    exit(3);
+    ab_fail("the set-up");
   for (int k = 0; k < steps; k++)
     if (integrate_step(&s->par, s->prob, &s->p,
                        integrate_timestep(&s->par, &s->p)) != 0)
-      exit(4);
+      ab_fail("a set-up step");
   return s;
 }
 
@@ -53,7 +59,7 @@ double ab_step(void *side) {
   struct ab_side *s = side;
   const double t0 = ab_now();
   if (integrate_step(&s->par, s->prob, &s->p, 0.0) != 0)
-    exit(5);
+    ab_fail("a timed step");
   return ab_now() - t0;
 }
 

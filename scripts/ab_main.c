@@ -28,11 +28,16 @@ int main(int argc, char **argv) {
   void *a = A_ab_setup(argv[1], argv[2], argv[3], steps);
   void *b = B_ab_setup(argv[1], argv[2], argv[3], steps);
   const double n = A_ab_particles(a);
+  if (B_ab_particles(b) != A_ab_particles(a)) {
+    fprintf(stderr, "ab: A set up %d particles and B %d: not the same run\n",
+            A_ab_particles(a), B_ab_particles(b));
+    return 3;
+  }
   double *ta = malloc(calls * sizeof *ta), *tb = malloc(calls * sizeof *tb);
   double *ratio = malloc(calls * sizeof *ratio);
   if (!ta || !tb || !ratio)
     return 3;
-  for (int k = 0; k < calls; k++) { /* A first, then B first: no order bias */
+  for (int k = 0; k < calls; k++) { /* B first, then A first: no order bias */
     if (k % 2) {
       ta[k] = A_ab_step(a);
       tb[k] = B_ab_step(b);

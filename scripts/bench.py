@@ -131,6 +131,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--policy", default="passive", choices=["passive", "active"])
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error("--repeats must be at least 1")
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
     results, speedups = [], []
