@@ -121,34 +121,24 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
   }
 }
 
-/* 1 if some x[i] < x[i - 1] for i in (start, end). */
-static int out_of_order(const double *restrict x, int start, int end) {
-  int disorder = 0;
-#pragma omp simd reduction(| : disorder)
-  for (int i = start + 1; i < end; i++)
-    disorder |= x[i] < x[i - 1];
-  return disorder;
-}
-
 /* The predictor over all particles, chunk by chunk, with the check of the
  * order of x in each chunk while it is in cache (particles_sort then need
  * not read x again). Returns 1 if x is in order. */
-enum { PREDICT_CHUNK = 4096 };
-
 static int integrate_predict(struct particles *p, double dt, int evolve_u,
                              int evolve_alpha) {
-  const int n = p->n, nchunks = (n + PREDICT_CHUNK - 1) / PREDICT_CHUNK;
+  const int n = p->n, chunk = PARTICLES_ORDER_CHUNK;
+  const int nchunks = (n + chunk - 1) / chunk;
   int disorder = 0;
 #pragma omp parallel for schedule(static) reduction(| : disorder) \
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int c = 0; c < nchunks; c++) {
-    const int start = c * PREDICT_CHUNK;
-    const int end = start + PREDICT_CHUNK < n ? start + PREDICT_CHUNK : n;
+    const int start = c * chunk;
+    const int end = start + chunk < n ? start + chunk : n;
     predict_range(p, dt, evolve_u, evolve_alpha, start, end);
-    disorder |= out_of_order(p->x, start, end);
+    disorder |= particles_out_of_order(p, start, end);
   }
   for (int c = 1; c < nchunks; c++) /* the pairs across chunks */
-    disorder |= p->x[c * PREDICT_CHUNK] < p->x[c * PREDICT_CHUNK - 1];
+    disorder |= p->x[c * chunk] < p->x[c * chunk - 1];
   return !disorder;
 }
 

@@ -103,16 +103,27 @@ static void move_down(struct particles *p, int i, int j) {
   }
 }
 
-/* 1 if the real particles are in order of x (a parallel scan: between
- * steps they nearly always are, and then nothing else is done). */
-static int sorted(const struct particles *p) {
+int particles_out_of_order(const struct particles *p, int start, int end) {
   const double *restrict x = p->x;
-  int out_of_order = 0;
-#pragma omp parallel for simd schedule(static) reduction(| : out_of_order) \
-    if (p->n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 1; i < p->n; i++)
-    out_of_order |= x[i] < x[i - 1];
-  return !out_of_order;
+  int disorder = 0;
+#pragma omp simd reduction(| : disorder)
+  for (int i = start + 1; i < end; i++)
+    disorder |= x[i] < x[i - 1];
+  return disorder;
+}
+
+/* 1 if the real particles are in order of x (a parallel scan: between
+ * steps they nearly always are, and then nothing else is done). The
+ * chunks overlap by one particle, so that every pair is checked. */
+static int sorted(const struct particles *p) {
+  const int n = p->n, chunk = PARTICLES_ORDER_CHUNK;
+  int disorder = 0;
+#pragma omp parallel for schedule(static) reduction(| : disorder) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  for (int start = 0; start < n; start += chunk)
+    disorder |= particles_out_of_order(p, start > 0 ? start - 1 : 0,
+                                       start + chunk < n ? start + chunk : n);
+  return !disorder;
 }
 
 int particles_sort(struct particles *p) {

@@ -1,15 +1,17 @@
-/* The predictor's check of the order of x (integrate.c, chunks of 4096
- * particles) and the sort it lets particles_sort skip: a particle pushed
- * past its right-hand neighbour, inside a chunk, across each chunk
- * boundary, and at the last pair, must come out of the step sorted, with
- * the same set of particles; and a step with nothing crossing leaves
- * them in their order. */
+/* The predictor's check of the order of x (integrate.c, in chunks of
+ * PARTICLES_ORDER_CHUNK particles) and the sort it lets particles_sort
+ * skip: a particle pushed past its right-hand neighbour, inside a chunk
+ * and across each chunk boundary, must come out of the step sorted, with
+ * the same set of particles; a step with nothing crossing leaves them in
+ * their order. particles_sort's own scan (used when the predictor did not
+ * check, as with periodic ghosts) must find a swapped pair at a boundary
+ * of its chunks too. */
 #include "sph/integrate.h"
 
 #include "check.h"
 #include "sim.h"
 
-enum { CHUNK = 4096 }; /* PREDICT_CHUNK of integrate.c */
+enum { CHUNK = PARTICLES_ORDER_CHUNK };
 
 static int x_sorted(const struct particles *p) {
   for (int i = 1; i < p->n; i++)
@@ -51,6 +53,23 @@ static int step_with_crossing(int left, int *moved_id) {
   return ok;
 }
 
+/* Particles `left` and `left` + 1 trade places, then particles_sort with
+ * no word from the predictor: sorted again, and one particle moved. */
+static int sort_finds_swap(int left) {
+  struct params par;
+  struct particles p;
+  SIM_START(&par, &p, "problem=shocktube", "xmin=-0.5", "xmax=0.5",
+            "dxleft=3e-5", "nmax=20000", "eos=adiabatic", "nbound=6");
+  const double x = p.x[left];
+  p.x[left] = p.x[left + 1];
+  p.x[left + 1] = x;
+  p.x_in_order = 0;
+  const int moved = particles_sort(&p);
+  const int ok = moved == 1 && x_sorted(&p);
+  particles_free(&p);
+  return ok;
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   int id = -1;
@@ -64,5 +83,9 @@ int main(void) {
       "a crossing at the third chunk boundary is sorted"};
   for (int k = 0; k < 4; k++)
     check_true(&t, names[k], step_with_crossing(cases[k], &id));
+  check_true(&t, "the sort's scan finds a swap at its chunk boundary",
+             sort_finds_swap(CHUNK - 1));
+  check_true(&t, "the sort's scan finds a swap inside a chunk",
+             sort_finds_swap(CHUNK + 7));
   return check_summary(&t, "test_order");
 }

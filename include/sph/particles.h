@@ -75,6 +75,12 @@ void particles_copy(struct particles *p, int dst, int src);
  * how many particles moved. */
 int particles_sort(struct particles *p);
 
+/* 1 if x[i] < x[i - 1] for some i in (start, end): the order check of a
+ * range (pairs within it only). The scans of all of x (particles_sort's,
+ * and the predictor's as it moves them) take chunks of this many. */
+enum { PARTICLES_ORDER_CHUNK = 4096 };
+int particles_out_of_order(const struct particles *p, int start, int end);
+
 /* hinv = 1/h for the real particles (after reading a snapshot, which
  * stores h only). */
 void particles_set_hinv(struct particles *p);
