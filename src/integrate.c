@@ -123,13 +123,14 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
 
 /* The predictor over all particles, chunk by chunk, with the check of the
  * order of x in each chunk while it is in cache (particles_sort then need
- * not read x again). Returns 1 if x is in order. */
+ * not read x again). The chunks go to threads as they come free (dynamic),
+ * as in the sweep (derivs.c). Returns 1 if x is in order. */
 static int integrate_predict(struct particles *p, double dt, int evolve_u,
                              int evolve_alpha) {
   const int n = p->n, chunk = PARTICLES_ORDER_CHUNK;
   const int nchunks = (n + chunk - 1) / chunk;
   int disorder = 0;
-#pragma omp parallel for schedule(static) reduction(| : disorder) \
+#pragma omp parallel for schedule(dynamic) reduction(| : disorder) \
     if (n >= PARALLEL_MIN_PARTICLES)
   for (int c = 0; c < nchunks; c++) {
     const int start = c * chunk;
@@ -164,7 +165,8 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
  * the checks of the new state (the next timestep and the health check's
  * fast pass) and the sums of its ev.txt row, while the block is in cache.
  * The blocks are those of the ev.txt sums (diag.h), DIAG_CHUNK at a time,
- * so that their sums add in order. */
+ * so that their sums add in order; they go to threads as they come free
+ * (dynamic), as in the sweep (derivs.c). */
 static struct step_checks integrate_finish(const struct params *par,
                                            struct particles *p, double dt) {
   const int n = p->n, nblocks = end_blocks(n);
@@ -177,7 +179,7 @@ static struct step_checks integrate_finish(const struct params *par,
     struct diag_sums sums[DIAG_CHUNK];
     const int count =
         nblocks - first < DIAG_CHUNK ? nblocks - first : DIAG_CHUNK;
-#pragma omp parallel for schedule(static) reduction(min : dt_min) \
+#pragma omp parallel for schedule(dynamic) reduction(min : dt_min) \
     reduction(&& : healthy) if (n >= PARALLEL_MIN_PARTICLES)
     for (int c = 0; c < count; c++) {
       const int start = (first + c) * END_BLOCK;
