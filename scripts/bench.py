@@ -7,9 +7,13 @@ of steps; the times come from the core's own run.json (the time loop,
 snapshot writing excluded), the memory from getrusage's peak RSS. The 1-
 and 2-thread runs of a size alternate, and the speed-up is the median of
 the ratios of neighbouring runs: on a shared machine the speed drifts over
-minutes, and runs taken at once see the same drift.
+minutes, and runs taken at once see the same drift. The 2-thread runs are
+made under each OpenMP wait policy asked for: "default" (OMP_WAIT_POLICY
+unset: the runtime spins a while, then sleeps), "passive" (a waiting
+thread sleeps at once) or "active" (it spins).
 
-  bench.py [--sizes 1e3 1e4 ...] [--repeats 5] [--out runs/bench]
+  bench.py [--sizes 1e3 1e4 ...] [--repeats 5] [--policies default passive]
+           [--out runs/bench]
 """
 from __future__ import annotations
 
@@ -45,7 +49,10 @@ def steps_for(n: int) -> int:
 def run_once(n: int, threads: int, steps: int, outdir: Path, policy: str,
              output: str = "none") -> dict:
     dx = PARTICLES_PER_INVERSE_DX / n
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY=policy)
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    env.pop("OMP_WAIT_POLICY", None)
+    if policy != "default":
+        env["OMP_WAIT_POLICY"] = policy
     args = [str(BIN), str(SOD), f"dxleft={dx:.17g}", f"nmax={int(n * 1.01) + 64}",
             f"maxsteps={steps}", f"output={output}", "dtout=1e30",
             f"outdir={outdir}", "overwrite=1"]
@@ -60,25 +67,33 @@ def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict
             "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in n_runs)}
 
 
-def measure(n: int, repeats: int, outdir: Path, policy: str) -> tuple[dict, dict, dict]:
-    """repeats runs on 1 thread and on 2, alternating: the two summaries,
-    and the speed-up of each pair of neighbouring runs."""
+def measure(n: int, repeats: int, outdir: Path,
+            policies: list[str]) -> tuple[list[dict], list[dict]]:
+    """repeats rounds of a 1-thread run, then a 2-thread run under each
+    policy: the summaries (1 thread first), and per policy the speed-up of
+    each 2-thread run against the 1-thread run of its round."""
     steps = steps_for(n)
-    one, two = [], []
+    one, two = [], {policy: [] for policy in policies}
     for _ in range(repeats):
-        one.append(run_once(n, 1, steps, outdir, policy))
-        two.append(run_once(n, 2, steps, outdir, policy))
-    ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"] for a, b in zip(one, two)]
-    speedup = {"n": one[0]["n"], "median_of_pairs": statistics.median(ratios),
-               "pairs": ratios}
-    return summarise(one, 1, steps, policy), summarise(two, 2, steps, policy), speedup
+        one.append(run_once(n, 1, steps, outdir, "default"))
+        for policy in policies:
+            two[policy].append(run_once(n, 2, steps, outdir, policy))
+    summaries = [summarise(one, 1, steps, "default")]
+    speedups = []
+    for policy in policies:
+        summaries.append(summarise(two[policy], 2, steps, policy))
+        ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"]
+                  for a, b in zip(one, two[policy])]
+        speedups.append({"n": one[0]["n"], "policy": policy,
+                         "median_of_pairs": statistics.median(ratios), "pairs": ratios})
+    return summaries, speedups
 
 
 def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
     """One HDF5 snapshot of n particles against 5 steps of the same run,
     1 thread: the medians of repeats runs (a write's time depends on the
     state of the page cache, and varies several-fold from run to run)."""
-    runs = [run_once(n, 1, 5, outdir, "passive", output="hdf5") for _ in range(repeats)]
+    runs = [run_once(n, 1, 5, outdir, "default", output="hdf5") for _ in range(repeats)]
     writes = [r["write_seconds"] for r in runs]
     five_steps = [5 * r["ns_per_particle_step"] * 1e-9 * r["n"] for r in runs]
     write, steps = statistics.median(writes), statistics.median(five_steps)
@@ -87,12 +102,21 @@ def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
             "ratio": write / steps}
 
 
+def label_of(r: dict) -> str:
+    if r["threads"] == 1:
+        return "1 thread"
+    return f"{r['threads']} threads, {r['policy']} wait policy"
+
+
 def plot(results: list[dict], out: Path) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for threads, marker in ((1, "o"), (2, "s")):
-        rows = sorted((r for r in results if r["threads"] == threads), key=lambda r: r["n"])
+    curves = sorted({(r["threads"], r["policy"]) for r in results},
+                    key=lambda c: (c[0], c[1] != "default", c[1]))
+    for (threads, policy), marker in zip(curves, "osD^v"):
+        rows = sorted((r for r in results if (r["threads"], r["policy"]) == (threads, policy)),
+                      key=lambda r: r["n"])
         ax.loglog([r["n"] for r in rows], [r["ns_per_particle_step"] for r in rows],
-                  marker=marker, label=f"{threads} thread{'s' if threads > 1 else ''}")
+                  marker=marker, label=label_of(rows[0]))
     ax.axhline(40, color="0.5", ls="--", label="target: 40 ns (1 thread, N = 1e6)")
     # limits on multiples of 10, so that both ends of the axis carry a label
     values = [r["ns_per_particle_step"] for r in results] + [40.0]
@@ -110,15 +134,21 @@ def plot(results: list[dict], out: Path) -> None:
     plt.close(fig)
 
 
-def table(results: list[dict], speedups: list[dict]) -> str:
-    lines = [f"{'N':>10} {'1 thread':>10} {'2 threads':>10} {'speed-up':>9} {'B/particle':>11}"]
+def table(results: list[dict], speedups: list[dict], policies: list[str]) -> str:
+    head = f"{'N':>10} {'1 thread':>10}"
+    for policy in policies:
+        head += f" {'2 thr ' + policy:>14} {'speed-up':>9}"
+    lines = [head + f" {'B/particle':>11}"]
     for n in sorted({r["n"] for r in results}):
-        one = next(r for r in results if r["n"] == n and r["threads"] == 1)
-        two = next(r for r in results if r["n"] == n and r["threads"] == 2)
-        speedup = next(s for s in speedups if s["n"] == n)["median_of_pairs"]
-        lines.append(f"{n:>10d} {one['ns_per_particle_step']:>10.1f} "
-                     f"{two['ns_per_particle_step']:>10.1f} {speedup:>9.2f} "
-                     f"{max(one['peak_bytes_per_particle'], two['peak_bytes_per_particle']):>11.0f}")
+        rows = [r for r in results if r["n"] == n]
+        one = next(r for r in rows if r["threads"] == 1)
+        line = f"{n:>10d} {one['ns_per_particle_step']:>10.1f}"
+        for policy in policies:
+            two = next(r for r in rows if r["threads"] == 2 and r["policy"] == policy)
+            speedup = next(s for s in speedups if s["n"] == n and s["policy"] == policy)
+            line += f" {two['ns_per_particle_step']:>14.1f} {speedup['median_of_pairs']:>9.2f}"
+        peak = max(r["peak_bytes_per_particle"] for r in rows)
+        lines.append(line + f" {peak:>11.0f}")
     lines.append("(times: medians; speed-up: the median of the ratios of the "
                  "alternating 1- and 2-thread runs)")
     return "\n".join(lines)
@@ -128,32 +158,36 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", nargs="+", type=float, default=[1e3, 1e4, 1e5, 1e6, 1e7])
     parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--policy", default="passive", choices=["passive", "active"])
+    parser.add_argument("--policies", nargs="+", default=["default", "passive"],
+                        choices=["default", "passive", "active"],
+                        help="OpenMP wait policies of the 2-thread runs")
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error("--repeats must be at least 1")
+    policies = list(dict.fromkeys(args.policies))  # each once, in order
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
     results, speedups = [], []
     for n in (int(s) for s in args.sizes):
-        one, two, speedup = measure(n, args.repeats, scratch, args.policy)
-        results += [one, two]
-        speedups.append(speedup)
-        for r in (one, two):
-            print(f"N = {r['n']:>9d}, {r['threads']} thread(s): {r['ns_per_particle_step']:8.1f} "
+        summaries, size_speedups = measure(n, args.repeats, scratch, policies)
+        results += summaries
+        speedups += size_speedups
+        for r in summaries:
+            print(f"N = {r['n']:>9d}, {label_of(r)}: {r['ns_per_particle_step']:8.1f} "
                   f"ns/particle/step (median of {args.repeats}: "
                   f"{', '.join(f'{x:.1f}' for x in r['ns_all'])})", flush=True)
-        print(f"N = {speedup['n']:>9d}, speed-up of the pairs: "
-              f"{', '.join(f'{x:.2f}' for x in speedup['pairs'])}", flush=True)
+        for s in size_speedups:
+            print(f"N = {s['n']:>9d}, speed-up of the pairs, {s['policy']} wait policy: "
+                  f"{', '.join(f'{x:.2f}' for x in s['pairs'])}", flush=True)
     write = snapshot_cost(int(1e6), args.repeats, scratch)
-    summary = {"policy": args.policy, "results": results, "speedups": speedups,
+    summary = {"policies": policies, "results": results, "speedups": speedups,
                "snapshot_1e6": write,
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot(results, args.out)
-    print(table(results, speedups))
+    print(table(results, speedups, policies))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
           f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
           f"medians of {args.repeats}: writes "
