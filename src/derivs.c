@@ -37,74 +37,37 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
     force_block(par, p, b, store);
 }
 
-/* The sweep's runs of blocks: a few per thread, taken as threads come
- * free (schedule dynamic), so that a thread slowed by the other tenants
- * of a shared machine does fewer of them; at least SWEEP_MIN_RUN blocks
- * each, so that a run's pair loop mostly follows its own density. */
-enum { SWEEP_RUNS_PER_THREAD = 4, SWEEP_MIN_RUN = 8 };
-
-static int sweep_runs(int nblocks, int threads) {
-  const int most = nblocks / SWEEP_MIN_RUN;
-  const int runs = threads * SWEEP_RUNS_PER_THREAD;
-  return runs < most ? runs : most > 1 ? most : 1;
-}
-
-/* Run r of runs over nblocks: blocks [*first, *stop). */
-static void sweep_run(int nblocks, int runs, int r, int *first, int *stop) {
-  *first = (int)((long)nblocks * r / runs);
-  *stop = (int)((long)nblocks * (r + 1) / runs);
-}
-
-/* The density of run r's first and last block: the neighbours of other
- * runs, done before any run's pair loop. */
-static void sweep_run_ends(const struct params *par, struct particles *p,
-                           int first, int stop) {
-  if (stop > first)
-    density_block(par, p, first, after_density);
-  if (stop - 1 > first)
-    density_block(par, p, stop - 1, after_density);
-}
-
-/* The rest of run r: the density of its other blocks in order, the pair
- * loop one block behind, then the pair loop of its last block. */
-static void sweep_run_rest(const struct params *par, struct particles *p,
-                           int first, int stop, enum force_store store) {
-  int next = first; /* the next block of the pair loop */
-  for (int b = first + 1; b < stop - 1; b++) {
-    density_block(par, p, b, after_density);
-    sweep_force(par, p, next++, store); /* block b - 1 */
-  }
-  while (next < stop)
-    sweep_force(par, p, next++, store);
-}
-
 /* Density and the pair loop in one sweep over the blocks (when density is
  * blockwise), so that a block's pair loop reads the x, m, 1/h and rho
- * that the density of it and its neighbours has just left in cache. The
- * blocks are cut into runs (sweep_runs): the density of every run's first
- * and last block first (the neighbours of other runs), then each run's
- * others in order with the pair loop one block behind. Every block's
- * numbers are those of the two separate passes, whichever thread does it.
- * The pair widths from the neighbours only are right while no gather
- * width exceeds a block; else the pair loop is done again with the widths
- * of all blocks (rare: h changing by a factor of about 100). */
+ * that the density of it and its neighbours has just left in cache. Each
+ * thread takes its share of the blocks [first, stop) (parallel.h: the
+ * particles it has in the predictor and the end of the step too): the
+ * density of its first and last block first (the neighbours of other
+ * threads' shares), then the others in order with the pair loop one block
+ * behind. Every block's
+ * numbers are those of the two separate passes, on any number of
+ * threads. The pair widths from the neighbours only are right while no
+ * gather width exceeds a block; else the pair loop is done again with the
+ * widths of all blocks (rare: h changing by a factor of about 100). */
 static void density_force_sweep(const struct params *par, struct particles *p,
                                 enum force_store store) {
   const int nblocks = stencil_blocks(p->n);
 #pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
   {
-    const int runs = sweep_runs(nblocks, parallel_threads());
     int first, stop;
-#pragma omp for schedule(dynamic, 1)
-    for (int r = 0; r < runs; r++) {
-      sweep_run(nblocks, runs, r, &first, &stop);
-      sweep_run_ends(par, p, first, stop);
+    parallel_share(nblocks, 1, &first, &stop);
+    if (stop > first)
+      density_block(par, p, first, after_density);
+    if (stop - 1 > first)
+      density_block(par, p, stop - 1, after_density);
+#pragma omp barrier
+    int next = first; /* the next block of the pair loop */
+    for (int b = first + 1; b < stop - 1; b++) {
+      density_block(par, p, b, after_density);
+      sweep_force(par, p, next++, store); /* block b - 1 */
     }
-#pragma omp for schedule(dynamic, 1)
-    for (int r = 0; r < runs; r++) {
-      sweep_run(nblocks, runs, r, &first, &stop);
-      sweep_run_rest(par, p, first, stop, store);
-    }
+    while (next < stop)
+      sweep_force(par, p, next++, store);
   }
   if (stencil_widest(p->gather_width, nblocks) > STENCIL_BLOCK) {
     density_pair_widths(p);

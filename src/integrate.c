@@ -121,25 +121,40 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
   }
 }
 
-/* The predictor over all particles, chunk by chunk, with the check of the
- * order of x in each chunk while it is in cache (particles_sort then need
- * not read x again). The chunks go to threads as they come free (dynamic),
- * as in the sweep (derivs.c). Returns 1 if x is in order. */
+/* The predictor of a thread's share [start, end), chunk by chunk, with
+ * the check of the order of x in each chunk (and across chunks) while it
+ * is in cache. Returns nonzero if a pair of [start, end) is out of order. */
+static int predict_share(struct particles *p, double dt, int evolve_u,
+                         int evolve_alpha, int start, int end) {
+  int disorder = 0;
+  for (int c = start; c < end; c += PARTICLES_ORDER_CHUNK) {
+    const int stop = end - c > PARTICLES_ORDER_CHUNK ? c + PARTICLES_ORDER_CHUNK : end;
+    predict_range(p, dt, evolve_u, evolve_alpha, c, stop);
+    disorder |= particles_out_of_order(p, c > start ? c - 1 : c, stop);
+  }
+  return disorder;
+}
+
+/* The predictor over all particles, each thread its share (parallel.h),
+ * with the check of the order of x (particles_sort then need not read x
+ * again). Returns 1 if x is in order. */
 static int integrate_predict(struct particles *p, double dt, int evolve_u,
                              int evolve_alpha) {
-  const int n = p->n, chunk = PARTICLES_ORDER_CHUNK;
-  const int nchunks = (n + chunk - 1) / chunk;
-  int disorder = 0;
-#pragma omp parallel for schedule(dynamic) reduction(| : disorder) \
-    if (n >= PARALLEL_MIN_PARTICLES)
-  for (int c = 0; c < nchunks; c++) {
-    const int start = c * chunk;
-    const int end = start + chunk < n ? start + chunk : n;
-    predict_range(p, dt, evolve_u, evolve_alpha, start, end);
-    disorder |= particles_out_of_order(p, start, end);
+  const int n = p->n;
+  int disorder = 0, team = 1;
+#pragma omp parallel reduction(| : disorder) if (n >= PARALLEL_MIN_PARTICLES)
+  {
+    int start, end;
+    parallel_share(n, STENCIL_BLOCK, &start, &end);
+    if (parallel_thread() == 0)
+      team = parallel_threads();
+    disorder |= predict_share(p, dt, evolve_u, evolve_alpha, start, end);
   }
-  for (int c = 1; c < nchunks; c++) /* the pairs across chunks */
-    disorder |= p->x[c * chunk] < p->x[c * chunk - 1];
+  for (int t = 1; t < team; t++) { /* the pairs across shares */
+    int start, end;
+    parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+    disorder |= start > 0 && start < n && p->x[start] < p->x[start - 1];
+  }
   return !disorder;
 }
 
@@ -160,42 +175,69 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
   }
 }
 
-/* The end of the step, block by block: the cd10 switch (which uses cs of
+/* The end of the step of particles [start, end) within one end block
+ * (start a multiple of STENCIL_BLOCK): the cd10 switch (which uses cs of
  * the u that derivs saw, so before u is corrected), the corrector, then
- * the checks of the new state (the next timestep and the health check's
- * fast pass) and the sums of its ev.txt row, while the block is in cache.
- * The blocks are those of the ev.txt sums (diag.h), DIAG_CHUNK at a time,
- * so that their sums add in order; they go to threads as they come free
- * (dynamic), as in the sweep (derivs.c). */
-static struct step_checks integrate_finish(const struct params *par,
-                                           struct particles *p, double dt) {
-  const int n = p->n, nblocks = end_blocks(n);
+ * the checks of the new state (the next timestep into *dt_min, the health
+ * check's fast pass into *healthy) while they are in cache. */
+static void finish_range(const struct params *par, struct particles *p,
+                         double dt, int start, int end, double *dt_min,
+                         int *healthy) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-  double dt_min = HUGE_VAL;
-  int healthy = 1;
-  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
-  for (int first = 0; first < nblocks; first += DIAG_CHUNK) {
-    struct diag_sums sums[DIAG_CHUNK];
-    const int count =
-        nblocks - first < DIAG_CHUNK ? nblocks - first : DIAG_CHUNK;
-#pragma omp parallel for schedule(dynamic) reduction(min : dt_min) \
-    reduction(&& : healthy) if (n >= PARALLEL_MIN_PARTICLES)
-    for (int c = 0; c < count; c++) {
-      const int start = (first + c) * END_BLOCK;
-      const int end = end_block_stop(n, first + c);
-      if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
-        switch_cd10(par, p, dt, start, end);
-      integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
-      const double dt_b = blocks_timestep(p, start, end);
-      dt_min = dt_b < dt_min ? dt_b : dt_min;
-      healthy = derivs_step_healthy(par, p, start, end) &&
-                blocks_state_healthy(p, start, end) && healthy;
-      sums[c] = diag_sums_of(p, start, end);
-    }
-    for (int c = 0; c < count; c++)
-      total = diag_sums_add(total, sums[c]);
+  if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
+    switch_cd10(par, p, dt, start, end);
+  integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
+  const double dt_b = blocks_timestep(p, start, end);
+  *dt_min = dt_b < *dt_min ? dt_b : *dt_min;
+  *healthy = derivs_step_healthy(par, p, start, end) &&
+             blocks_state_healthy(p, start, end) && *healthy;
+}
+
+/* The end of the step of a thread's share [start, end), end block by end
+ * block, with the ev.txt sums (diag.h) of each end block wholly in the
+ * share into p->block_sums. */
+static void finish_share(const struct params *par, struct particles *p,
+                         double dt, int start, int end, double *dt_min,
+                         int *healthy) {
+  const int n = p->n;
+  for (int from = start; from < end;) {
+    const int b = from / END_BLOCK, block_end = end_block_stop(n, b);
+    const int to = block_end < end ? block_end : end;
+    finish_range(par, p, dt, from, to, dt_min, healthy);
+    if (from == b * END_BLOCK && to == block_end)
+      p->block_sums[b] = diag_sums_of(p, from, to);
+    from = to;
   }
+}
+
+/* The end of the step, each thread its share (parallel.h): the blocks of
+ * the ev.txt sums that two shares cut are summed after, and all blocks'
+ * sums are added in order. */
+static struct step_checks integrate_finish(const struct params *par,
+                                           struct particles *p, double dt) {
+  const int n = p->n;
+  double dt_min = HUGE_VAL;
+  int healthy = 1, team = 1;
+#pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  {
+    int start, end;
+    parallel_share(n, STENCIL_BLOCK, &start, &end);
+    if (parallel_thread() == 0)
+      team = parallel_threads();
+    finish_share(par, p, dt, start, end, &dt_min, &healthy);
+  }
+  for (int t = 1; t < team; t++) { /* the end blocks cut by two shares */
+    int start, end;
+    parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+    const int b = start / END_BLOCK;
+    if (start % END_BLOCK != 0 && start < n)
+      p->block_sums[b] = diag_sums_of(p, b * END_BLOCK, end_block_stop(n, b));
+  }
+  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
+  for (int b = 0; b < end_blocks(n); b++)
+    total = diag_sums_add(total, p->block_sums[b]);
   const struct step_checks c = {par->ccour * dt_min, healthy, total};
   return c;
 }

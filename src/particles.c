@@ -1,5 +1,6 @@
 #include "sph/particles.h"
 
+#include "sph/diag.h"
 #include "sph/memory.h"
 #include "sph/parallel.h"
 #include "sph/stencil.h"
@@ -55,6 +56,8 @@ int particles_alloc(struct particles *p, int capacity) {
   ok &= (p->state_healthy = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->timestep_rates = calloc(nblocks, sizeof *p->timestep_rates)) !=
         NULL;
+  const size_t ndiag = (size_t)capacity / DIAG_BLOCK + 1; /* never 0 */
+  ok &= (p->block_sums = calloc(ndiag, sizeof *p->block_sums)) != NULL;
   if (!ok) {
     particles_free(p);
     return -1;
@@ -76,8 +79,10 @@ void particles_free(struct particles *p) {
   free(p->pair_width);
   free(p->state_healthy);
   free(p->timestep_rates);
+  free(p->block_sums);
   p->gather_width = p->pair_width = p->state_healthy = NULL;
   p->timestep_rates = NULL;
+  p->block_sums = NULL;
 }
 
 void particles_copy(struct particles *p, int dst, int src) {

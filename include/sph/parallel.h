@@ -18,4 +18,26 @@ static inline int parallel_threads(void) { return 1; }
 static inline int parallel_thread(void) { return 0; }
 #endif
 
+/* Thread t of threads' share [*start, *end) of items [0, n), cut at
+ * multiples of block: the shares are contiguous, in thread order, and
+ * within a block of each other in size. */
+static inline void parallel_share_of(int n, int block, int t, int threads,
+                                     int *start, int *end) {
+  const long blocks = (n + block - 1) / block;
+  const long first = blocks * t / threads, stop = blocks * (t + 1) / threads;
+  *start = (int)(first * block);
+  *end = stop * block < n ? (int)(stop * block) : n;
+}
+
+/* The calling thread's share. The passes of a step (the predictor, the
+ * sweep of density and pair loop, the end of the step) all cut the
+ * particles so, in blocks of STENCIL_BLOCK, so that each thread works on
+ * the same particles in every pass and finds them in its own caches: on
+ * this machine a cache line takes about 450 ns to go from one core to the
+ * other and back. */
+static inline void parallel_share(int n, int block, int *start, int *end) {
+  parallel_share_of(n, block, parallel_thread(), parallel_threads(), start,
+                    end);
+}
+
 #endif

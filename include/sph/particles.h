@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 struct timestep_rates;
+struct diag_sums;
 
 enum particle_type { PARTICLE_GAS = 0, PARTICLE_BOUNDARY = 1 };
 
@@ -61,6 +62,9 @@ struct particles {
   /* Per block: the timestep's rates of its gas particles (timestep.h),
    * recorded by the pair loop as it makes vsig and a (stored or not). */
   struct timestep_rates *timestep_rates;
+  /* Per block of DIAG_BLOCK real particles (diag.h): the ev.txt sums the
+   * end of the step takes (integrate.c), added in block order. */
+  struct diag_sums *block_sums;
 };
 
 /* Allocates every array for capacity particles, zeroed. Returns 0 or -1. */
