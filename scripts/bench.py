@@ -4,15 +4,16 @@ iterations, EOS, forces with du/dt and viscosity, leapfrog) on the Sod
 problem scaled by the particle spacing, for N = 1e3 .. 1e7 and 1 and 2
 OpenMP threads. Each point is the median of several runs of a fixed number
 of steps; the times come from the core's own run.json (the time loop,
-snapshot writing excluded), the memory from getrusage's peak RSS. The 1-
-and 2-thread runs of a size alternate, and the speed-up is the median of
-the ratios of neighbouring runs: on a shared machine the speed drifts over
+snapshot writing excluded), the memory from getrusage's peak RSS. The
+runs go in rounds over all sizes, and within a round the 1- and 2-thread
+runs of a size follow each other; the speed-up is the median of the
+ratios of these neighbours: on a shared machine the speed drifts over
 minutes, and runs taken at once see the same drift. The 2-thread runs are
 made under each OpenMP wait policy asked for: "default" (OMP_WAIT_POLICY
 unset: the runtime spins a while, then sleeps), "passive" (a waiting
 thread sleeps at once) or "active" (it spins).
 
-  bench.py [--sizes 1e3 1e4 ...] [--repeats 5] [--policies default passive]
+  bench.py [--sizes 1e3 1e4 ...] [--repeats 7] [--policies default passive]
            [--out runs/bench]
 """
 from __future__ import annotations
@@ -67,25 +68,32 @@ def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict
             "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in n_runs)}
 
 
-def measure(n: int, repeats: int, outdir: Path,
+def measure(sizes: list[int], repeats: int, outdir: Path,
             policies: list[str]) -> tuple[list[dict], list[dict]]:
-    """repeats rounds of a 1-thread run, then a 2-thread run under each
-    policy: the summaries (1 thread first), and per policy the speed-up of
-    each 2-thread run against the 1-thread run of its round."""
-    steps = steps_for(n)
-    one, two = [], {policy: [] for policy in policies}
-    for _ in range(repeats):
-        one.append(run_once(n, 1, steps, outdir, "default"))
+    """repeats rounds, each over every size in turn: a 1-thread run, then a
+    2-thread run under each policy. A slow spell of the machine (they last
+    seconds to minutes here) then falls on a few rounds of every size,
+    not on all the runs of one. Returns the summaries (per size, 1 thread
+    first) and per size and policy the speed-up of each 2-thread run
+    against the 1-thread run of its round."""
+    runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
+    for k in range(repeats):
+        for n in sizes:
+            runs[n]["one"].append(run_once(n, 1, steps_for(n), outdir, "default"))
+            for policy in policies:
+                runs[n][policy].append(run_once(n, 2, steps_for(n), outdir, policy))
+        print(f"round {k + 1} of {repeats} done", flush=True)
+    summaries, speedups = [], []
+    for n in sizes:
+        one = runs[n]["one"]
+        summaries.append(summarise(one, 1, steps_for(n), "default"))
         for policy in policies:
-            two[policy].append(run_once(n, 2, steps, outdir, policy))
-    summaries = [summarise(one, 1, steps, "default")]
-    speedups = []
-    for policy in policies:
-        summaries.append(summarise(two[policy], 2, steps, policy))
-        ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"]
-                  for a, b in zip(one, two[policy])]
-        speedups.append({"n": one[0]["n"], "policy": policy,
-                         "median_of_pairs": statistics.median(ratios), "pairs": ratios})
+            two = runs[n][policy]
+            summaries.append(summarise(two, 2, steps_for(n), policy))
+            ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"]
+                      for a, b in zip(one, two)]
+            speedups.append({"n": one[0]["n"], "policy": policy,
+                             "median_of_pairs": statistics.median(ratios), "pairs": ratios})
     return summaries, speedups
 
 
@@ -157,7 +165,7 @@ def table(results: list[dict], speedups: list[dict], policies: list[str]) -> str
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", nargs="+", type=float, default=[1e3, 1e4, 1e5, 1e6, 1e7])
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--policies", nargs="+", default=["default", "passive"],
                         choices=["default", "passive", "active"],
                         help="OpenMP wait policies of the 2-thread runs")
@@ -168,18 +176,15 @@ def main(argv: list[str] | None = None) -> int:
     policies = list(dict.fromkeys(args.policies))  # each once, in order
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
-    results, speedups = [], []
-    for n in (int(s) for s in args.sizes):
-        summaries, size_speedups = measure(n, args.repeats, scratch, policies)
-        results += summaries
-        speedups += size_speedups
-        for r in summaries:
-            print(f"N = {r['n']:>9d}, {label_of(r)}: {r['ns_per_particle_step']:8.1f} "
-                  f"ns/particle/step (median of {args.repeats}: "
-                  f"{', '.join(f'{x:.1f}' for x in r['ns_all'])})", flush=True)
-        for s in size_speedups:
-            print(f"N = {s['n']:>9d}, speed-up of the pairs, {s['policy']} wait policy: "
-                  f"{', '.join(f'{x:.2f}' for x in s['pairs'])}", flush=True)
+    sizes = list(dict.fromkeys(int(s) for s in args.sizes))
+    results, speedups = measure(sizes, args.repeats, scratch, policies)
+    for r in results:
+        print(f"N = {r['n']:>9d}, {label_of(r)}: {r['ns_per_particle_step']:8.1f} "
+              f"ns/particle/step (median of {args.repeats}: "
+              f"{', '.join(f'{x:.1f}' for x in r['ns_all'])})")
+    for s in speedups:
+        print(f"N = {s['n']:>9d}, speed-up of the pairs, {s['policy']} wait policy: "
+              f"{', '.join(f'{x:.2f}' for x in s['pairs'])}")
     write = snapshot_cost(int(1e6), args.repeats, scratch)
     summary = {"policies": policies, "results": results, "speedups": speedups,
                "snapshot_1e6": write,
