@@ -67,7 +67,7 @@ help:
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
 	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
-	@echo "  make bench-clock      the clock under 512-bit, 256-bit and scalar FP adds"
+	@echo "  make bench-clock      the clock under 512-bit, 256-bit and scalar FP adds (Intel and AMD estimates)"
 	@echo "  make ab A=REV [B=REV] a step of two revisions, alternating in one process"
 	@echo "  make fuzz             libFuzzer on the parameter parser (FUZZ_SECONDS=60)"
 	@echo "  make asan             every C test and the pytest suite under ASan + UBSan"

@@ -1,7 +1,9 @@
 /* The core's clock while it runs vector floating-point adds: one chain of
- * dependent adds (each waits for the last), timed, at 4 cycles per add
- * (the latency of an FP add on Intel's Skylake family: an assumption, so
- * the figure is an estimate). Built three ways by `make bench-clock`:
+ * dependent adds (each waits for the last), timed. The clock follows from
+ * the latency of an FP add, which the probe cannot see: 4 cycles on
+ * Intel's Skylake family, 3 on AMD's Zen 2 to 4 (published instruction
+ * tables), so it
+ * prints both estimates. Built three ways by `make bench-clock`:
  * 512-bit vectors (the code's ARCH), 256-bit, and scalar; on CPUs that
  * slow their clock for wide vectors the three differ. */
 #include <stdio.h>
@@ -18,7 +20,7 @@ static double now(void) {
 }
 
 int main(void) {
-  enum { ADD_LATENCY_CYCLES = 4 };
+  enum { INTEL_ADD_CYCLES = 4, AMD_ADD_CYCLES = 3 };
   const long iterations = 200000000;
   double a[PROBE_LANES];
   for (int l = 0; l < PROBE_LANES; l++)
@@ -32,10 +34,11 @@ int main(void) {
   double check = 0.0;
   for (int l = 0; l < PROBE_LANES; l++)
     check += a[l];
-  printf("%s: %.3f ns per dependent add, about %.2f GHz (at %d cycles per "
-         "add; check %.6f)\n",
-         PROBE_NAME, 1e9 * seconds / iterations,
-         ADD_LATENCY_CYCLES * iterations / seconds * 1e-9,
-         (int)ADD_LATENCY_CYCLES, check);
+  const double adds_per_ns = iterations / seconds * 1e-9;
+  printf("%s: %.3f ns per dependent add: about %.2f GHz at %d cycles per add "
+         "(Intel Skylake family), %.2f GHz at %d (AMD Zen 2-4); check %.6f\n",
+         PROBE_NAME, 1.0 / adds_per_ns, INTEL_ADD_CYCLES * adds_per_ns,
+         (int)INTEL_ADD_CYCLES, AMD_ADD_CYCLES * adds_per_ns,
+         (int)AMD_ADD_CYCLES, check);
   return 0;
 }
