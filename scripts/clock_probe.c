@@ -2,8 +2,8 @@
  * dependent adds (each waits for the last), timed. The clock follows from
  * the latency of an FP add, which the probe cannot see: 4 cycles on
  * Intel's Skylake family, 3 on AMD's Zen 2 to 4 (published instruction
- * tables), so it
- * prints both estimates. Built three ways by `make bench-clock`:
+ * tables), so it prints both estimates. Built three ways by
+ * `make bench-clock`:
  * 512-bit vectors (the code's ARCH), 256-bit, and scalar; on CPUs that
  * slow their clock for wide vectors the three differ. */
 #include <stdio.h>
