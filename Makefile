@@ -67,6 +67,7 @@ help:
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
 	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
+	@echo "  make bench-pingpong   a cache line's round trip between the two cores"
 	@echo "  make bench-clock      the clock under 512-bit, 256-bit and scalar FP adds (Intel and AMD estimates)"
 	@echo "  make ab A=REV [B=REV] a step of two revisions, alternating in one process"
 	@echo "  make fuzz             libFuzzer on the parameter parser (FUZZ_SECONDS=60)"
@@ -326,6 +327,14 @@ bench-fp: $(BUILD)/fp_throughput
 
 $(BUILD)/fp_throughput: scripts/fp_throughput.c | $(BUILD)
 	$(CC) -std=c99 -O2 $(ARCH) $(OPENMP) $< -o $@
+
+# The round trip of a cache line between two cores (scripts/pingpong.c).
+.PHONY: bench-pingpong
+bench-pingpong: $(BUILD)/pingpong
+	OMP_NUM_THREADS=2 OMP_PROC_BIND=spread $(BUILD)/pingpong
+
+$(BUILD)/pingpong: scripts/pingpong.c | $(BUILD)
+	$(CC) -std=c99 -O2 $(OPENMP) $< -o $@
 
 # The clock under 512-bit, 256-bit and scalar FP adds (scripts/clock_probe.c).
 PROBE_zmm = $(ARCH) -DPROBE_LANES=8

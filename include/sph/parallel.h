@@ -34,7 +34,7 @@ static inline void parallel_share_of(int n, int block, int t, int threads,
  * particles so, in blocks of STENCIL_BLOCK, so that each thread works on
  * the same particles in every pass and finds them in its own caches: on
  * this machine a cache line takes about 450 ns to go from one core to the
- * other and back. */
+ * other and back (make bench-pingpong). */
 static inline void parallel_share(int n, int block, int *start, int *end) {
   parallel_share_of(n, block, parallel_thread(), parallel_threads(), start,
                     end);
