@@ -1,15 +1,20 @@
-/* The predictor's check of the order of x (integrate.c, in chunks of
- * PARTICLES_ORDER_CHUNK particles) and the sort it lets particles_sort
- * skip: a particle pushed past its right-hand neighbour, inside a chunk
- * and across each chunk boundary, must come out of the step sorted, with
- * the same set of particles; a step with nothing crossing leaves them in
- * their order. particles_sort's own scan (used when the predictor did not
+/* The predictor's check of the order of x (integrate.c: each thread its
+ * share of the particles, parallel.h, in chunks of PARTICLES_ORDER_CHUNK
+ * from the share's start) and the sort it lets particles_sort skip: a
+ * particle pushed past its right-hand neighbour, inside a chunk, across a
+ * chunk boundary and across the boundary of two threads' shares, must come
+ * out of the step sorted, with the same set of particles, on 1, 2 and 3
+ * threads; a step with nothing crossing leaves them in their order. particles_sort's own scan (used when the predictor did not
  * check, as with periodic ghosts) must find a swapped pair at a boundary
  * of its chunks too. */
 #include "sph/integrate.h"
+#include "sph/parallel.h"
+#include "sph/stencil.h"
 
 #include "check.h"
 #include "sim.h"
+
+#include <stdio.h>
 
 enum { CHUNK = PARTICLES_ORDER_CHUNK };
 
@@ -22,13 +27,15 @@ static int x_sorted(const struct particles *p) {
 
 /* Particle `left` is given the velocity that takes it 1.5 gaps to the
  * right in one step of dt: past particle left + 1, short of left + 2. */
+/* The test's set-up: 18750 particles, so that the parallel regions run. */
+#define ORDER_SETUP                                                        \
+  "problem=shocktube", "xmin=-0.5", "xmax=0.5", "dxleft=3e-5",             \
+      "nmax=20000", "eos=adiabatic", "nbound=6"
+
 static int step_with_crossing(int left, int *moved_id) {
   struct params par;
   struct particles p;
-  const struct problem *prob =
-      SIM_START(&par, &p, "problem=shocktube", "xmin=-0.5", "xmax=0.5",
-                "dxleft=3e-5", "nmax=20000",
-                "eos=adiabatic", "nbound=6");
+  const struct problem *prob = SIM_START(&par, &p, ORDER_SETUP);
   const double dt = 1e-9;
   int ok = 1;
   if (left >= 0) {
@@ -58,8 +65,7 @@ static int step_with_crossing(int left, int *moved_id) {
 static int sort_finds_swap(int left) {
   struct params par;
   struct particles p;
-  SIM_START(&par, &p, "problem=shocktube", "xmin=-0.5", "xmax=0.5",
-            "dxleft=3e-5", "nmax=20000", "eos=adiabatic", "nbound=6");
+  SIM_START(&par, &p, ORDER_SETUP);
   const double x = p.x[left];
   p.x[left] = p.x[left + 1];
   p.x[left + 1] = x;
@@ -70,19 +76,58 @@ static int sort_finds_swap(int left) {
   return ok;
 }
 
+static int setup_particles(void) {
+  struct params par;
+  struct particles p;
+  SIM_START(&par, &p, ORDER_SETUP);
+  const int n = p.n;
+  particles_free(&p);
+  return n;
+}
+
+static void set_threads(int threads) {
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+
+/* The crossings of a team of `threads`: inside the first chunk, at its
+ * first chunk boundaries, and at the start of every other thread's share
+ * and at its first chunk boundary. */
+static void crossings_on(struct check_tally *t, int threads, int n) {
+  char name[128];
+  int id = -1;
+  set_threads(threads);
+  snprintf(name, sizeof name, "%d thread(s): a step with no crossing keeps "
+           "every particle's place", threads);
+  check_true(t, name, step_with_crossing(-1, &id));
+  const int cases[] = {100, CHUNK - 1, 2 * CHUNK - 1};
+  const char *what[] = {"inside the first chunk", "at the first chunk boundary",
+                        "at the second chunk boundary"};
+  for (int k = 0; k < 3; k++) {
+    snprintf(name, sizeof name, "%d thread(s): a crossing %s is sorted",
+             threads, what[k]);
+    check_true(t, name, step_with_crossing(cases[k], &id));
+  }
+  for (int s = 1; s < threads; s++) {
+    int start, end;
+    parallel_share_of(n, STENCIL_BLOCK, s, threads, &start, &end);
+    snprintf(name, sizeof name, "%d thread(s): a crossing into share %d "
+             "(at %d) is sorted", threads, s, start);
+    check_true(t, name, step_with_crossing(start - 1, &id));
+    snprintf(name, sizeof name, "%d thread(s): a crossing at share %d's "
+             "first chunk boundary is sorted", threads, s);
+    check_true(t, name, step_with_crossing(start + CHUNK - 1, &id));
+  }
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
-  int id = -1;
-  check_true(&t, "a step with no crossing keeps every particle's place",
-             step_with_crossing(-1, &id));
-  const int cases[] = {100, CHUNK - 1, 2 * CHUNK - 1, 3 * CHUNK - 1};
-  const char *names[] = {
-      "a crossing inside the first chunk is sorted",
-      "a crossing at the first chunk boundary is sorted",
-      "a crossing at the second chunk boundary is sorted",
-      "a crossing at the third chunk boundary is sorted"};
-  for (int k = 0; k < 4; k++)
-    check_true(&t, names[k], step_with_crossing(cases[k], &id));
+  const int n = setup_particles();
+  for (int threads = 1; threads <= 3; threads++)
+    crossings_on(&t, threads, n);
   check_true(&t, "the sort's scan finds a swap at its chunk boundary",
              sort_finds_swap(CHUNK - 1));
   check_true(&t, "the sort's scan finds a swap inside a chunk",
