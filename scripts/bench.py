@@ -43,7 +43,7 @@ PARTICLES_PER_INVERSE_DX = 0.5 + 0.5 / 8.0
 
 
 def steps_for(n: int) -> int:
-    """About 2e7 particle-steps per run, at least 5 steps."""
+    """About 2e7 particle-steps per run, at least 5 steps and at most 2000."""
     return int(min(2000, max(5, 2e7 // n)))
 
 
@@ -110,6 +110,13 @@ def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
             "ratio": write / steps}
 
 
+def log_tick(value: float, rounding) -> float:
+    """value rounded (math.floor or math.ceil) to a tick of a log axis:
+    a whole multiple of the power of 10 below it."""
+    step = 10.0 ** math.floor(math.log10(value))
+    return rounding(value / step) * step
+
+
 def label_of(r: dict) -> str:
     if r["threads"] == 1:
         return "1 thread"
@@ -126,10 +133,11 @@ def plot(results: list[dict], out: Path) -> None:
         ax.loglog([r["n"] for r in rows], [r["ns_per_particle_step"] for r in rows],
                   marker=marker, label=label_of(rows[0]))
     ax.axhline(40, color="0.5", ls="--", label="target: 40 ns (1 thread, N = 1e6)")
-    # limits on multiples of 10, so that both ends of the axis carry a label
+    # limits on ticks of the log axis (1, 2, ..., 9 times a power of 10),
+    # so that both ends of the axis carry a label
     values = [r["ns_per_particle_step"] for r in results] + [40.0]
-    ax.set_ylim(10 * math.floor(0.95 * min(values) / 10),
-                10 * math.ceil(1.05 * max(values) / 10))
+    ax.set_ylim(log_tick(0.95 * min(values), math.floor),
+                log_tick(1.05 * max(values), math.ceil))
     plain = FuncFormatter(lambda value, _: f"{value:g}")  # 60, not 6x10^1
     ax.yaxis.set_major_formatter(plain)
     ax.yaxis.set_minor_formatter(plain)
