@@ -25,13 +25,20 @@ GIT_REV := $(shell git describe --always --dirty --abbrev=12 2>/dev/null || echo
 # from fusing multiply-adds, so results are bitwise the same either way.
 ARCH ?= -march=native -mprefer-vector-width=512
 # SCHED: gcc's instruction scheduling before register allocation (off by
-# default on x86-64), with register pressure in mind. The pair loops are
-# bound more by the latency of their chains than by the FP units; with it
-# they interleave the chains, and a step takes about 5 % less time (README,
-# Performance). It reorders instructions only: the results are bitwise the
-# same. Compilers without the flags (clang) get none; `make SCHED=` omits it.
+# default on x86-64), with register pressure in mind. It reorders
+# instructions only: the results are bitwise the same. Measured (README,
+# Performance, `make ab`): on a Xeon of the Skylake-SP family the pair
+# loops, bound more by the latency of their chains than by the FP units,
+# interleave the chains and a step takes 3-4 % less time; on an AMD Zen 3
+# it takes 1-4 % more. So it is on by default only when gcc's
+# -march=native is one of SCHED_CPUS. `make SCHED=...` sets it; clang
+# gets none.
+SCHED_CPUS = skylake-avx512 cascadelake
+NATIVE_CPU := $(shell $(CC) -march=native -Q --help=target 2>/dev/null | awk '$$1 == "-march=" {print $$2}')
 ifeq ($(origin SCHED), undefined)
+ifneq ($(filter $(NATIVE_CPU),$(SCHED_CPUS)),)
 SCHED := $(shell $(CC) -fschedule-insns -fsched-pressure -S -o /dev/null -x c /dev/null 2>/dev/null && echo -fschedule-insns -fsched-pressure)
+endif
 endif
 ALL_CFLAGS = -std=c99 $(CFLAGS) $(SCHED) $(ARCH) $(WARN) $(OPENMP) -fno-trapping-math -fno-math-errno -D_POSIX_C_SOURCE=200809L \
              -Iinclude $(HDF5_CFLAGS) $(GSL_CFLAGS) $(EXTRA_CFLAGS)
