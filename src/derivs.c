@@ -44,11 +44,11 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * particles it has in the predictor and the end of the step too): the
  * density of its first and last block first (the neighbours of other
  * threads' shares), then the others in order with the pair loop one block
- * behind. Every block's
- * numbers are those of the two separate passes, on any number of
- * threads. The pair widths from the neighbours only are right while no
- * gather width exceeds a block; else the pair loop is done again with the
- * widths of all blocks (rare: h changing by a factor of about 100). */
+ * behind. Every block's numbers are those of the two separate passes, on
+ * any number of threads. The pair widths from the neighbours only are
+ * right while no gather width exceeds a block; else the pair loop is done
+ * again with the widths of all blocks (rare: h changing by a factor of
+ * about 100). */
 static void density_force_sweep(const struct params *par, struct particles *p,
                                 enum force_store store) {
   const int nblocks = stencil_blocks(p->n);

@@ -128,7 +128,8 @@ static int predict_share(struct particles *p, double dt, int evolve_u,
                          int evolve_alpha, int start, int end) {
   int disorder = 0;
   for (int c = start; c < end; c += PARTICLES_ORDER_CHUNK) {
-    const int stop = end - c > PARTICLES_ORDER_CHUNK ? c + PARTICLES_ORDER_CHUNK : end;
+    const int stop =
+        end - c > PARTICLES_ORDER_CHUNK ? c + PARTICLES_ORDER_CHUNK : end;
     predict_range(p, dt, evolve_u, evolve_alpha, c, stop);
     disorder |= particles_out_of_order(p, c > start ? c - 1 : c, stop);
   }

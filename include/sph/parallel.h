@@ -19,8 +19,8 @@ static inline int parallel_thread(void) { return 0; }
 #endif
 
 /* Thread t of threads' share [*start, *end) of items [0, n), cut at
- * multiples of block: the shares are contiguous, in thread order, and
- * within a block of each other in size. */
+ * multiples of block: the shares are contiguous and in thread order, and
+ * their numbers of blocks differ by at most one (tests/test_share.c). */
 static inline void parallel_share_of(int n, int block, int t, int threads,
                                      int *start, int *end) {
   const long blocks = (n + block - 1) / block;
