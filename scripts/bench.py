@@ -123,7 +123,7 @@ def label_of(r: dict) -> str:
     return f"{r['threads']} threads, {r['policy']} wait policy"
 
 
-def plot(results: list[dict], out: Path) -> None:
+def plot(results: list[dict], out: Path, machine: str) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     curves = sorted({(r["threads"], r["policy"]) for r in results},
                     key=lambda c: (c[0], c[1] != "default", c[1]))
@@ -143,7 +143,9 @@ def plot(results: list[dict], out: Path) -> None:
     ax.yaxis.set_minor_formatter(plain)
     ax.set_xlabel("number of particles N")
     ax.set_ylabel("ns per particle per step (median)")
-    ax.set_title("sph1d: cost of a full step, Sod shock tube")
+    ax.set_title("sph1d: cost of a full step, Sod shock tube\n"
+                 f"{machine}, {os.cpu_count()} CPUs; medians of "
+                 f"{len(results[0]['ns_all'])} rounds", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     save_figure(fig, out / "bench")
@@ -199,7 +201,7 @@ def main(argv: list[str] | None = None) -> int:
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
-    plot(results, args.out)
+    plot(results, args.out, summary["cpu"])
     print(table(results, speedups, policies))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
           f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
