@@ -34,8 +34,8 @@ ARCH ?= -march=native -mprefer-vector-width=512
 # -march=native is one of SCHED_CPUS. `make SCHED=...` sets it; clang
 # gets none.
 SCHED_CPUS = skylake-avx512 cascadelake
-NATIVE_CPU := $(shell $(CC) -march=native -Q --help=target 2>/dev/null | awk '$$1 == "-march=" {print $$2}')
 ifeq ($(origin SCHED), undefined)
+NATIVE_CPU := $(shell $(CC) -march=native -Q --help=target 2>/dev/null | awk '$$1 == "-march=" {print $$2}')
 ifneq ($(filter $(NATIVE_CPU),$(SCHED_CPUS)),)
 SCHED := $(shell $(CC) -fschedule-insns -fsched-pressure -S -o /dev/null -x c /dev/null 2>/dev/null && echo -fschedule-insns -fsched-pressure)
 endif

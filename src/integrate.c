@@ -121,6 +121,14 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
   }
 }
 
+/* Where thread t's share of the step's passes starts, in a team of team
+ * (parallel.h): after the region, for what crosses two shares. */
+static int share_start(int n, int t, int team) {
+  int start, end;
+  parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+  return start;
+}
+
 /* The predictor of a thread's share [start, end), chunk by chunk, with
  * the check of the order of x in each chunk (and across chunks) while it
  * is in cache. Returns nonzero if a pair of [start, end) is out of order. */
@@ -152,8 +160,7 @@ static int integrate_predict(struct particles *p, double dt, int evolve_u,
     disorder |= predict_share(p, dt, evolve_u, evolve_alpha, start, end);
   }
   for (int t = 1; t < team; t++) { /* the pairs across shares */
-    int start, end;
-    parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+    const int start = share_start(n, t, team);
     disorder |= start > 0 && start < n && p->x[start] < p->x[start - 1];
   }
   return !disorder;
@@ -230,8 +237,7 @@ static struct step_checks integrate_finish(const struct params *par,
     finish_share(par, p, dt, start, end, &dt_min, &healthy);
   }
   for (int t = 1; t < team; t++) { /* the end blocks cut by two shares */
-    int start, end;
-    parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+    const int start = share_start(n, t, team);
     const int b = start / END_BLOCK;
     if (start % END_BLOCK != 0 && start < n)
       p->block_sums[b] = diag_sums_of(p, b * END_BLOCK, end_block_stop(n, b));
