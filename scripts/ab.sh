@@ -9,7 +9,8 @@
 # every symbol of it is prefixed (A_, B_) except those it takes from
 # outside (libc, OpenMP, HDF5, GSL), and both link into one program.
 # AB_N = 1e4 (default), 1e5 or 1e6 particles; AB_CALLS steps of each
-# revision timed, after AB_STEPS steps of set-up; 1 thread.
+# revision timed, after AB_STEPS steps of set-up; AB_THREADS threads
+# (default 1) under OMP_WAIT_POLICY=AB_POLICY (default passive).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 rev_a=${1:?usage: ab.sh REV_A [REV_B]}
@@ -21,6 +22,16 @@ case ${AB_N:-1e4} in
   *) echo "ab.sh: AB_N must be 1e4, 1e5 or 1e6" >&2; exit 2 ;;
 esac
 steps=${AB_STEPS:-300}
+threads=${AB_THREADS:-1}
+policy=${AB_POLICY:-passive}
+case $threads in
+  [1-9] | [1-9][0-9]) ;;
+  *) echo "ab.sh: AB_THREADS must be a number of threads, 1-99" >&2; exit 2 ;;
+esac
+case $policy in
+  active | passive) ;;
+  *) echo "ab.sh: AB_POLICY must be active or passive" >&2; exit 2 ;;
+esac
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cc=${CC:-cc}
@@ -59,5 +70,5 @@ done
 hdf5_libs=$(pkg-config --libs hdf5-serial 2>/dev/null || pkg-config --libs hdf5)
 "$cc" -fopenmp "$tmp/ab_main.o" "$tmp/A_side.o" "$tmp/B_side.o" -o "$tmp/ab" \
   $hdf5_libs $(gsl-config --libs) -lm
-echo "ab: A = $rev_a, B = $rev_b, N = ${AB_N:-1e4}, 1 thread"
-OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive "$tmp/ab" "$root/runs/sod.in" "$dx" "$nmax" "$calls" "$steps"
+echo "ab: A = $rev_a, B = $rev_b, N = ${AB_N:-1e4}, $threads thread(s), $policy"
+OMP_NUM_THREADS=$threads OMP_WAIT_POLICY=$policy "$tmp/ab" "$root/runs/sod.in" "$dx" "$nmax" "$calls" "$steps"
