@@ -301,7 +301,7 @@ static void density_block_compute(const struct params *par, double hfac,
                                   int update_h, density_finish_fn finish) {
   struct density_block blk;
   blk.start = b * STENCIL_BLOCK;
-  blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
+  blk.end = stencil_block_stop(p->n, b);
   blk.glo = blk.ghi = p->n;
   blk.gap_width = 0;
   density_set_width(p, &blk, p->gather_width[b]);
@@ -392,7 +392,7 @@ static void density_measure_widths(const struct params *par,
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
   for (int b = 0; b < nblocks; b++) {
     const int start = b * STENCIL_BLOCK;
-    const int end = start + STENCIL_BLOCK < p->n ? start + STENCIL_BLOCK : p->n;
+    const int end = stencil_block_stop(p->n, b);
     for (int i = start; i < end; i++)
       p->hinv[i] = 1.0 / p->h[i];
     p->gather_width[b] = stencil_half_width(p->x, p->n, start, end,

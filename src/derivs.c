@@ -48,45 +48,61 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * any number of threads. The pair widths from the neighbours only are
  * right while no gather width exceeds a block; else the pair loop is done
  * again with the widths of all blocks (rare: h changing by a factor of
- * about 100). */
-static void density_force_sweep(const struct params *par, struct particles *p,
-                                enum force_store store) {
+ * about 100). Then the switch's rates of the share, which need its div v. */
+void derivs_share(const struct params *par, struct particles *p,
+                  enum force_store store) {
   const int nblocks = stencil_blocks(p->n);
-#pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
-  {
-    int first, stop;
-    parallel_share(nblocks, 1, &first, &stop);
-    if (stop > first)
-      density_block(par, p, first, after_density);
-    if (stop - 1 > first)
-      density_block(par, p, stop - 1, after_density);
+  int first, stop;
+  parallel_share(nblocks, 1, &first, &stop);
+  if (stop > first)
+    density_block(par, p, first, after_density);
+  if (stop - 1 > first)
+    density_block(par, p, stop - 1, after_density);
 #pragma omp barrier
-    int next = first; /* the next block of the pair loop */
-    for (int b = first + 1; b < stop - 1; b++) {
-      density_block(par, p, b, after_density);
-      sweep_force(par, p, next++, store); /* block b - 1 */
-    }
-    while (next < stop)
-      sweep_force(par, p, next++, store);
+  int next = first; /* the next block of the pair loop */
+  for (int b = first + 1; b < stop - 1; b++) {
+    density_block(par, p, b, after_density);
+    sweep_force(par, p, next++, store); /* block b - 1 */
   }
+  while (next < stop)
+    sweep_force(par, p, next++, store);
+#pragma omp barrier
   if (stencil_widest(p->gather_width, nblocks) > STENCIL_BLOCK) {
+#pragma omp single
     density_pair_widths(p);
-#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+#pragma omp for schedule(static)
     for (int b = 0; b < nblocks; b++)
       force_block(par, p, b, store);
   }
-  force_finish(par, p, store);
+  int start, end;
+  parallel_share(p->n, STENCIL_BLOCK, &start, &end);
+  force_switch_rates(par, p, start, end);
+}
+
+static void set_kernel(const struct params *par, struct particles *p) {
+  p->kernel = par->kernel;
+  p->support = kernel_info(par->kernel)->support;
+}
+
+int derivs_by_shares(const struct params *par, const struct problem *prob,
+                     struct particles *p, enum force_store store) {
+  if (prob->periodic || p->nghost != 0 || !density_blockwise(par, 0))
+    return 0;
+  set_kernel(par, p);
+  force_record_store(par, p, store);
+  return 1;
 }
 
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store) {
-  p->kernel = par->kernel;
-  p->support = kernel_info(par->kernel)->support;
+  set_kernel(par, p);
   if (prob->periodic)
     ghosts_wrap(p, par->xmin, par->xmax);
   particles_sort(p);
   if (density_blockwise(par, prob->periodic) && p->nghost == 0) {
-    density_force_sweep(par, p, store); /* (1), (7), then (2), (8)-(10) */
+#pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
+    derivs_share(par, p, store); /* (1), (7), then (2), (8)-(10) */
+    force_record_store(par, p, store);
     return 0;
   }
   if (density_compute(par, prob->periodic, p, after_density) != 0) /* (1), (7) */

@@ -471,7 +471,7 @@ static void force_block_compute(const struct params *par, struct particles *p,
                                 int b, int store_all) {
   struct force_block blk;
   blk.start = b * STENCIL_BLOCK;
-  blk.end = blk.start + STENCIL_BLOCK < p->n ? blk.start + STENCIL_BLOCK : p->n;
+  blk.end = stencil_block_stop(p->n, b);
   force_of(par, p, p->pair_width[b], &blk);
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
@@ -483,10 +483,11 @@ static void force_block_compute(const struct params *par, struct particles *p,
  *                 + max(-div v_a, 0) (alphamax - alpha_a),
  * with alphamax the parameter alpha: alpha rises in compression (shocks)
  * and decays over ~1/avdecay smoothing lengths elsewhere. */
-static void switch_rates(const struct params *par, struct particles *p) {
-  const int n = p->n;
-#pragma omp parallel for schedule(static) if (n >= PARALLEL_MIN_PARTICLES)
-  for (int i = 0; i < n; i++) {
+void force_switch_rates(const struct params *par, struct particles *p,
+                        int start, int end) {
+  if (par->avswitch != AVSWITCH_MM97)
+    return;
+  for (int i = start; i < end; i++) {
     const double cs = eos_sound_speed(par, p->rho[i], p->u[i]);
     const double decay =
         (p->alpha[i] - par->alphamin) * par->avdecay * cs * p->hinv[i];
@@ -506,11 +507,21 @@ void force_block(const struct params *par, struct particles *p, int b,
   force_block_compute(par, p, b, force_stores_all(par, store));
 }
 
+void force_record_store(const struct params *par, struct particles *p,
+                        enum force_store store) {
+  p->vsig_divv_current = force_stores_all(par, store);
+}
+
 void force_finish(const struct params *par, struct particles *p,
                   enum force_store store) {
-  p->vsig_divv_current = force_stores_all(par, store);
-  if (par->avswitch == AVSWITCH_MM97)
-    switch_rates(par, p);
+  force_record_store(par, p, store);
+  if (par->avswitch != AVSWITCH_MM97)
+    return;
+  const int nblocks = stencil_blocks(p->n);
+#pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
+  for (int b = 0; b < nblocks; b++)
+    force_switch_rates(par, p, b * STENCIL_BLOCK,
+                       stencil_block_stop(p->n, b));
 }
 
 void force_compute(const struct params *par, struct particles *p,

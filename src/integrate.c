@@ -103,13 +103,13 @@ static void swap_rates(struct particles *p, int evolve_alpha) {
 }
 
 /* The predictor (3), (4) of particles [start, end), for u and alpha as
- * for v. */
+ * for v, with the rates of the last step (a0, ...: swap_rates is done). */
 static void predict_range(struct particles *p, double dt, int evolve_u,
                           int evolve_alpha, int start, int end) {
   double *restrict x = p->x, *restrict v = p->v, *restrict u = p->u;
   double *restrict alpha = p->alpha;
-  const double *restrict a = p->a, *restrict dudt = p->dudt;
-  const double *restrict dalpha = p->dalpha;
+  const double *restrict a = p->a0, *restrict dudt = p->dudt0;
+  const double *restrict dalpha = p->dalpha0;
 #pragma omp simd
   for (int i = start; i < end; i++) {
     x[i] += dt * v[i] + 0.5 * dt * dt * a[i]; /* (3) */
@@ -144,6 +144,18 @@ static int predict_share(struct particles *p, double dt, int evolve_u,
   return disorder;
 }
 
+/* Nonzero if a pair of particles across two of the team's shares is out
+ * of order. */
+static int shares_out_of_order(const struct particles *p, int team) {
+  const int n = p->n;
+  int disorder = 0;
+  for (int t = 1; t < team; t++) {
+    const int start = share_start(n, t, team);
+    disorder |= start > 0 && start < n && p->x[start] < p->x[start - 1];
+  }
+  return disorder;
+}
+
 /* The predictor over all particles, each thread its share (parallel.h),
  * with the check of the order of x (particles_sort then need not read x
  * again). Returns 1 if x is in order. */
@@ -159,11 +171,7 @@ static int integrate_predict(struct particles *p, double dt, int evolve_u,
       team = parallel_threads();
     disorder |= predict_share(p, dt, evolve_u, evolve_alpha, start, end);
   }
-  for (int t = 1; t < team; t++) { /* the pairs across shares */
-    const int start = share_start(n, t, team);
-    disorder |= start > 0 && start < n && p->x[start] < p->x[start - 1];
-  }
-  return !disorder;
+  return !(disorder || shares_out_of_order(p, team));
 }
 
 /* The corrector (6) of particles [start, end), for u and alpha as for v. */
@@ -219,9 +227,27 @@ static void finish_share(const struct params *par, struct particles *p,
   }
 }
 
-/* The end of the step, each thread its share (parallel.h): the blocks of
- * the ev.txt sums that two shares cut are summed after, and all blocks'
- * sums are added in order. */
+/* What the end of the step leaves for after the team's region: the
+ * blocks of the ev.txt sums that two shares cut are summed, and all
+ * blocks' sums are added in order. */
+static struct step_checks finish_checks(const struct params *par,
+                                        struct particles *p, int team,
+                                        double dt_min, int healthy) {
+  const int n = p->n;
+  for (int t = 1; t < team; t++) { /* the end blocks cut by two shares */
+    const int start = share_start(n, t, team);
+    const int b = start / END_BLOCK;
+    if (start % END_BLOCK != 0 && start < n)
+      p->block_sums[b] = diag_sums_of(p, b * END_BLOCK, end_block_stop(n, b));
+  }
+  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
+  for (int b = 0; b < end_blocks(n); b++)
+    total = diag_sums_add(total, p->block_sums[b]);
+  const struct step_checks c = {par->ccour * dt_min, healthy, total};
+  return c;
+}
+
+/* The end of the step, each thread its share (parallel.h). */
 static struct step_checks integrate_finish(const struct params *par,
                                            struct particles *p, double dt) {
   const int n = p->n;
@@ -236,17 +262,51 @@ static struct step_checks integrate_finish(const struct params *par,
       team = parallel_threads();
     finish_share(par, p, dt, start, end, &dt_min, &healthy);
   }
-  for (int t = 1; t < team; t++) { /* the end blocks cut by two shares */
-    const int start = share_start(n, t, team);
-    const int b = start / END_BLOCK;
-    if (start % END_BLOCK != 0 && start < n)
-      p->block_sums[b] = diag_sums_of(p, b * END_BLOCK, end_block_stop(n, b));
+  return finish_checks(par, p, team, dt_min, healthy);
+}
+
+/* The whole step in one parallel region, when derivs_by_shares: each
+ * thread predicts its share, and after a barrier every thread checks the
+ * order of x of all shares (the same answer on all). In order, each goes
+ * on with its share of derivs and of the end of the step. A step's
+ * threads so meet five times (the start, the barrier after the predictor,
+ * two in derivs, the end) instead of seven (three regions and a barrier),
+ * and under OMP_WAIT_POLICY=passive each meeting can cost a sleep and a
+ * wake-up (perf stat, 10^5 particles on 2 threads: 5.0 context switches
+ * per step, against 7.1). Returns 1 if x came out of order (then only the
+ * predictor is done: the caller sorts and goes on), else 0 with *checks
+ * filled. */
+static int step_by_shares(const struct params *par, struct particles *p,
+                          double dt, enum force_store store,
+                          struct step_checks *checks) {
+  const int n = p->n;
+  const int evolve_u = par->eos == EOS_ADIABATIC;
+  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  double dt_min = HUGE_VAL;
+  int healthy = 1, team = 1, disorder = 0;
+#pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  {
+    int start, end;
+    parallel_share(n, STENCIL_BLOCK, &start, &end);
+    if (predict_share(p, dt, evolve_u, evolve_alpha, start, end)) {
+#pragma omp atomic update
+      disorder |= 1;
+    }
+#pragma omp barrier
+    const int threads = parallel_threads();
+    if (parallel_thread() == 0)
+      team = threads;
+    /* disorder is only written before the barrier: all threads agree */
+    if (!(disorder || shares_out_of_order(p, threads))) {
+      derivs_share(par, p, store); /* (5) */
+      finish_share(par, p, dt, start, end, &dt_min, &healthy);
+    }
   }
-  struct diag_sums total = {0.0, 0.0, 0.0, 0.0};
-  for (int b = 0; b < end_blocks(n); b++)
-    total = diag_sums_add(total, p->block_sums[b]);
-  const struct step_checks c = {par->ccour * dt_min, healthy, total};
-  return c;
+  if (disorder || shares_out_of_order(p, team))
+    return 1;
+  *checks = finish_checks(par, p, team, dt_min, healthy);
+  return 0;
 }
 
 int integrate_step_checked(const struct params *par,
@@ -255,8 +315,14 @@ int integrate_step_checked(const struct params *par,
                            struct step_checks *checks) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-  p->x_in_order = integrate_predict(p, dt, evolve_u, evolve_alpha);
-  swap_rates(p, evolve_alpha);
+  swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
+  if (derivs_by_shares(par, prob, p, store)) {
+    if (step_by_shares(par, p, dt, store, checks) == 0)
+      return 0;
+    p->x_in_order = 0; /* predicted, and to be sorted by derivs */
+  } else {
+    p->x_in_order = integrate_predict(p, dt, evolve_u, evolve_alpha);
+  }
   if (derivs(par, prob, p, store) != 0) { /* (5); it may reorder them */
     swap_rates(p, evolve_alpha); /* a crash file shows the last rates */
     return -1;

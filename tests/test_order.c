@@ -4,9 +4,12 @@
  * particle pushed past its right-hand neighbour, inside a chunk, across a
  * chunk boundary and across the boundary of two threads' shares, must come
  * out of the step sorted, with the same set of particles, on 1, 2 and 3
- * threads; a step with nothing crossing leaves them in their order. particles_sort's own scan (used when the predictor did not
- * check, as with periodic ghosts) must find a swapped pair at a boundary
- * of its chunks too. */
+ * threads; a step with nothing crossing leaves them in their order. Both
+ * ways of running a step are checked: the whole step in one parallel
+ * region (blockwise density), and a region per pass (grad-h density).
+ * particles_sort's own scan (used when the predictor did not check, as
+ * with periodic ghosts) must find a swapped pair at a boundary of its
+ * chunks too. */
 #include "sph/integrate.h"
 #include "sph/parallel.h"
 #include "sph/stencil.h"
@@ -32,10 +35,16 @@ static int x_sorted(const struct particles *p) {
   "problem=shocktube", "xmin=-0.5", "xmax=0.5", "dxleft=3e-5",             \
       "nmax=20000", "eos=adiabatic", "nbound=6"
 
-static int step_with_crossing(int left, int *moved_id) {
+/* The two ways integrate.c runs a step, as the set-up's last word. */
+static char *const PATHS[] = {"gradh=0", "gradh=1"};
+static const char *const PATH_NAMES[] = {"one region per step",
+                                         "grad-h, a region per pass"};
+enum { NPATHS = sizeof PATHS / sizeof PATHS[0] };
+
+static int step_with_crossing(char *path, int left, int *moved_id) {
   struct params par;
   struct particles p;
-  const struct problem *prob = SIM_START(&par, &p, ORDER_SETUP);
+  const struct problem *prob = SIM_START(&par, &p, ORDER_SETUP, path);
   const double dt = 1e-9;
   int ok = 1;
   if (left >= 0) {
@@ -96,38 +105,42 @@ static void set_threads(int threads) {
 /* The crossings of a team of `threads`: inside the first chunk, at its
  * first chunk boundaries, and at the start of every other thread's share
  * and at its first chunk boundary. */
-static void crossings_on(struct check_tally *t, int threads, int n) {
-  char name[128];
+static void crossings_on(struct check_tally *t, int path, int threads,
+                         int n) {
+  char name[160];
   int id = -1;
+  char *const word = PATHS[path];
   set_threads(threads);
-  snprintf(name, sizeof name, "%d thread(s): a step with no crossing keeps "
-           "every particle's place", threads);
-  check_true(t, name, step_with_crossing(-1, &id));
+  snprintf(name, sizeof name, "%s, %d thread(s): a step with no crossing "
+           "keeps every particle's place", PATH_NAMES[path], threads);
+  check_true(t, name, step_with_crossing(word, -1, &id));
   const int cases[] = {100, CHUNK - 1, 2 * CHUNK - 1};
   const char *what[] = {"inside the first chunk", "at the first chunk boundary",
                         "at the second chunk boundary"};
   for (int k = 0; k < 3; k++) {
-    snprintf(name, sizeof name, "%d thread(s): a crossing %s is sorted",
-             threads, what[k]);
-    check_true(t, name, step_with_crossing(cases[k], &id));
+    snprintf(name, sizeof name, "%s, %d thread(s): a crossing %s is sorted",
+             PATH_NAMES[path], threads, what[k]);
+    check_true(t, name, step_with_crossing(word, cases[k], &id));
   }
   for (int s = 1; s < threads; s++) {
     int start, end;
     parallel_share_of(n, STENCIL_BLOCK, s, threads, &start, &end);
-    snprintf(name, sizeof name, "%d thread(s): a crossing into share %d "
-             "(at %d) is sorted", threads, s, start);
-    check_true(t, name, step_with_crossing(start - 1, &id));
-    snprintf(name, sizeof name, "%d thread(s): a crossing at share %d's "
-             "first chunk boundary is sorted", threads, s);
-    check_true(t, name, step_with_crossing(start + CHUNK - 1, &id));
+    snprintf(name, sizeof name, "%s, %d thread(s): a crossing into share "
+             "%d (at %d) is sorted", PATH_NAMES[path], threads, s, start);
+    check_true(t, name, step_with_crossing(word, start - 1, &id));
+    snprintf(name, sizeof name, "%s, %d thread(s): a crossing at share "
+             "%d's first chunk boundary is sorted", PATH_NAMES[path],
+             threads, s);
+    check_true(t, name, step_with_crossing(word, start + CHUNK - 1, &id));
   }
 }
 
 int main(void) {
   struct check_tally t = {0, 0};
   const int n = setup_particles();
-  for (int threads = 1; threads <= 3; threads++)
-    crossings_on(&t, threads, n);
+  for (int path = 0; path < NPATHS; path++)
+    for (int threads = 1; threads <= 3; threads++)
+      crossings_on(&t, path, threads, n);
   check_true(&t, "the sort's scan finds a swap at its chunk boundary",
              sort_finds_swap(CHUNK - 1));
   check_true(&t, "the sort's scan finds a swap inside a chunk",

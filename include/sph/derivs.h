@@ -17,6 +17,19 @@
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store);
 
+/* derivs by the threads of a parallel region that the caller opens, for
+ * particles already in order of x: when there are no ghosts and density
+ * is blockwise, derivs_by_shares sets p up for it (and records what store
+ * keeps) and returns 1, and then every thread of the region (or the one
+ * thread outside one) calls derivs_share. It does the thread's share of
+ * the particles (parallel.h), with barriers inside where it needs other
+ * shares' results; on return the thread's own particles are done, the
+ * others' only after a barrier. Else 0: call derivs. */
+int derivs_by_shares(const struct params *par, const struct problem *prob,
+                     struct particles *p, enum force_store store);
+void derivs_share(const struct params *par, struct particles *p,
+                  enum force_store store);
+
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this
  * (the parameter may have been changed since the snapshot). */

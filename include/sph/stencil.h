@@ -23,6 +23,12 @@ static inline int stencil_blocks(int n) {
   return (n + STENCIL_BLOCK - 1) / STENCIL_BLOCK;
 }
 
+/* The end of block b of particles [0, n): b * STENCIL_BLOCK is its start. */
+static inline int stencil_block_stop(int n, int b) {
+  const int stop = (b + 1) * STENCIL_BLOCK;
+  return stop < n ? stop : n;
+}
+
 /* room[i - start] = min(|x_i - x_{i-K-1}|, |x_i - x_{i+K+1}|) for i in
  * [start, end), HUGE_VAL for a side with no particle (x sorted, n of
  * them). */
