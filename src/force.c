@@ -453,13 +453,16 @@ static void force_block_store(const struct params *par, struct particles *p,
   double vsig_scratch[STENCIL_BLOCK], divv_scratch[STENCIL_BLOCK];
   double *restrict vsig = store_all ? p->vsig + s : vsig_scratch;
   double *restrict divv = store_all ? p->divv + s : divv_scratch;
+  /* every operand is loaded before the selects: a select of a load
+   * becomes a masked load (vmaskmovpd), slow on AMD's Zen */
 #pragma omp simd
   for (int k = 0; k < len; k++) {
     const double gas = type[k] == PARTICLE_GAS ? 1.0 : 0.0;
-    const double mu = blk->mu[k];
-    a[k] = gas > 0.0 ? blk->a[k] : 0.0;
-    dudt[k] = gas > 0.0 ? blk->dudt[k] : 0.0;
-    vsig[k] = mu < 0.0 ? signal_cs[k] - beta_dt * mu : cs[k];
+    const double mu = blk->mu[k], ak = blk->a[k], dudtk = blk->dudt[k];
+    const double approach = signal_cs[k] - beta_dt * mu, csk = cs[k];
+    a[k] = gas > 0.0 ? ak : 0.0;
+    dudt[k] = gas > 0.0 ? dudtk : 0.0;
+    vsig[k] = mu < 0.0 ? approach : csk;
     divv[k] = -blk->divv[k] * blk->rhoinv[k];
   }
   p->timestep_rates[s / STENCIL_BLOCK] =

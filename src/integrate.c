@@ -103,7 +103,11 @@ static void swap_rates(struct particles *p, int evolve_alpha) {
 }
 
 /* The predictor (3), (4) of particles [start, end), for u and alpha as
- * for v, with the rates of the last step (a0, ...: swap_rates is done). */
+ * for v, with the rates of the last step (a0, ...: swap_rates is done).
+ * u and alpha have loops of their own: with their conditions inside the
+ * loop, gcc vectorises it with masked loads and stores (vmaskmovpd),
+ * which are slow on AMD's Zen (integrate.c's loops took 15 % of a step on
+ * 1 thread at 10^6, their masked moves half of that: perf annotate). */
 static void predict_range(struct particles *p, double dt, int evolve_u,
                           int evolve_alpha, int start, int end) {
   double *restrict x = p->x, *restrict v = p->v, *restrict u = p->u;
@@ -114,9 +118,15 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
   for (int i = start; i < end; i++) {
     x[i] += dt * v[i] + 0.5 * dt * dt * a[i]; /* (3) */
     v[i] += dt * a[i];                        /* (4) */
-    if (evolve_u)
+  }
+  if (evolve_u) {
+#pragma omp simd
+    for (int i = start; i < end; i++)
       u[i] += dt * dudt[i];
-    if (evolve_alpha)
+  }
+  if (evolve_alpha) {
+#pragma omp simd
+    for (int i = start; i < end; i++)
       alpha[i] += dt * dalpha[i];
   }
 }
@@ -174,7 +184,8 @@ static int integrate_predict(struct particles *p, double dt, int evolve_u,
   return !(disorder || shares_out_of_order(p, team));
 }
 
-/* The corrector (6) of particles [start, end), for u and alpha as for v. */
+/* The corrector (6) of particles [start, end), for u and alpha as for v
+ * (in loops of their own, as in predict_range). */
 static void integrate_correct(struct particles *p, double dt, int evolve_u,
                               int evolve_alpha, int start, int end) {
   double *restrict v = p->v, *restrict u = p->u, *restrict alpha = p->alpha;
@@ -182,11 +193,16 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
   const double *restrict dudt = p->dudt, *restrict dudt0 = p->dudt0;
   const double *restrict dalpha = p->dalpha, *restrict dalpha0 = p->dalpha0;
 #pragma omp simd
-  for (int i = start; i < end; i++) {
+  for (int i = start; i < end; i++)
     v[i] += 0.5 * dt * (a[i] - a0[i]); /* (6) */
-    if (evolve_u)
+  if (evolve_u) {
+#pragma omp simd
+    for (int i = start; i < end; i++)
       u[i] += 0.5 * dt * (dudt[i] - dudt0[i]);
-    if (evolve_alpha)
+  }
+  if (evolve_alpha) {
+#pragma omp simd
+    for (int i = start; i < end; i++)
       alpha[i] += 0.5 * dt * (dalpha[i] - dalpha0[i]);
   }
 }
