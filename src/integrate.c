@@ -102,6 +102,30 @@ static void swap_rates(struct particles *p, int evolve_alpha) {
     swap_arrays(&p->dalpha, &p->dalpha0);
 }
 
+/* Writes one element of every 4 KiB of array's [start, end) back, so
+ * that each page of it is mapped (and zeroed by the kernel) now. */
+static void touch_range(double *array, int start, int end) {
+  volatile double *const page = array;
+  enum { PER_PAGE = 4096 / sizeof(double) };
+  for (int i = start; i < end; i += PER_PAGE)
+    page[i] = page[i];
+  if (end > start)
+    page[end - 1] = page[end - 1];
+}
+
+void integrate_touch(const struct params *par, struct particles *p) {
+  const int n = p->n, evolve_alpha = par->avswitch == AVSWITCH_MM97;
+#pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
+  {
+    int start, end;
+    parallel_share(n, STENCIL_BLOCK, &start, &end);
+    double *const partners[] = {p->a0, p->dudt0, p->divv0, p->dalpha0};
+    const int count = evolve_alpha ? 4 : 3;
+    for (int k = 0; k < count; k++)
+      touch_range(partners[k], start, end);
+  }
+}
+
 /* The predictor (3), (4) of particles [start, end), for u and alpha as
  * for v, with the rates of the last step (a0, ...: swap_rates is done).
  * u and alpha have loops of their own: with their conditions inside the
