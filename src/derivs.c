@@ -7,6 +7,7 @@
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
+#include "sph/shares.h"
 #include "sph/stencil.h"
 
 #include <float.h>
@@ -48,12 +49,13 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * any number of threads. The pair widths from the neighbours only are
  * right while no gather width exceeds a block; else the pair loop is done
  * again with the widths of all blocks (rare: h changing by a factor of
- * about 100). Then the switch's rates of the share, which need its div v. */
+ * about 100): derivs_share_end, after a barrier, with the switch's rates
+ * of the share, which need its div v. */
 void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store) {
-  const int nblocks = stencil_blocks(p->n);
-  int first, stop;
-  parallel_share(nblocks, 1, &first, &stop);
+                  enum force_store store, const struct shares *s) {
+  int start, end;
+  shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
+  const int first = start / STENCIL_BLOCK, stop = stencil_blocks(end);
   if (stop > first)
     density_block(par, p, first, after_density);
   if (stop - 1 > first)
@@ -66,6 +68,11 @@ void derivs_share(const struct params *par, struct particles *p,
   }
   while (next < stop)
     sweep_force(par, p, next++, store);
+}
+
+void derivs_share_end(const struct params *par, struct particles *p,
+                      enum force_store store, const struct shares *s) {
+  const int nblocks = stencil_blocks(p->n);
 #pragma omp barrier
   if (stencil_widest(p->gather_width, nblocks) > STENCIL_BLOCK) {
 #pragma omp single
@@ -75,7 +82,7 @@ void derivs_share(const struct params *par, struct particles *p,
       force_block(par, p, b, store);
   }
   int start, end;
-  parallel_share(p->n, STENCIL_BLOCK, &start, &end);
+  shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
   force_switch_rates(par, p, start, end);
 }
 
@@ -101,7 +108,10 @@ int derivs(const struct params *par, const struct problem *prob,
   particles_sort(p);
   if (density_blockwise(par, prob->periodic) && p->nghost == 0) {
 #pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
-    derivs_share(par, p, store); /* (1), (7), then (2), (8)-(10) */
+    { /* (1), (7), then (2), (8)-(10) */
+      derivs_share(par, p, store, NULL);
+      derivs_share_end(par, p, store, NULL);
+    }
     force_record_store(par, p, store);
     return 0;
   }

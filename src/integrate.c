@@ -1,5 +1,6 @@
 #include "sph/integrate.h"
 #include "sph/parallel.h"
+#include "sph/shares.h"
 
 #include "sph/derivs.h"
 #include "sph/eos.h"
@@ -156,10 +157,11 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
 }
 
 /* Where thread t's share of the step's passes starts, in a team of team
- * (parallel.h): after the region, for what crosses two shares. */
-static int share_start(int n, int t, int team) {
+ * (by the cut cut, shares.h; NULL: the even cut of parallel.h): after the
+ * region, for what crosses two shares. */
+static int share_start(const struct shares *cut, int n, int t, int team) {
   int start, end;
-  parallel_share_of(n, STENCIL_BLOCK, t, team, &start, &end);
+  shares_of(cut, n, t, team, &start, &end);
   return start;
 }
 
@@ -180,11 +182,12 @@ static int predict_share(struct particles *p, double dt, int evolve_u,
 
 /* Nonzero if a pair of particles across two of the team's shares is out
  * of order. */
-static int shares_out_of_order(const struct particles *p, int team) {
+static int shares_out_of_order(const struct particles *p,
+                               const struct shares *cut, int team) {
   const int n = p->n;
   int disorder = 0;
   for (int t = 1; t < team; t++) {
-    const int start = share_start(n, t, team);
+    const int start = share_start(cut, n, t, team);
     disorder |= start > 0 && start < n && p->x[start] < p->x[start - 1];
   }
   return disorder;
@@ -205,7 +208,7 @@ static int integrate_predict(struct particles *p, double dt, int evolve_u,
       team = parallel_threads();
     disorder |= predict_share(p, dt, evolve_u, evolve_alpha, start, end);
   }
-  return !(disorder || shares_out_of_order(p, team));
+  return !(disorder || shares_out_of_order(p, NULL, team));
 }
 
 /* The corrector (6) of particles [start, end), for u and alpha as for v
@@ -271,11 +274,12 @@ static void finish_share(const struct params *par, struct particles *p,
  * blocks of the ev.txt sums that two shares cut are summed, and all
  * blocks' sums are added in order. */
 static struct step_checks finish_checks(const struct params *par,
-                                        struct particles *p, int team,
+                                        struct particles *p,
+                                        const struct shares *cut, int team,
                                         double dt_min, int healthy) {
   const int n = p->n;
   for (int t = 1; t < team; t++) { /* the end blocks cut by two shares */
-    const int start = share_start(n, t, team);
+    const int start = share_start(cut, n, t, team);
     const int b = start / END_BLOCK;
     if (start % END_BLOCK != 0 && start < n)
       p->block_sums[b] = diag_sums_of(p, b * END_BLOCK, end_block_stop(n, b));
@@ -302,7 +306,7 @@ static struct step_checks integrate_finish(const struct params *par,
       team = parallel_threads();
     finish_share(par, p, dt, start, end, &dt_min, &healthy);
   }
-  return finish_checks(par, p, team, dt_min, healthy);
+  return finish_checks(par, p, NULL, team, dt_min, healthy);
 }
 
 /* The whole step in one parallel region, when derivs_by_shares: each
@@ -313,39 +317,49 @@ static struct step_checks integrate_finish(const struct params *par,
  * two in derivs, the end) instead of seven (three regions and a barrier),
  * and under OMP_WAIT_POLICY=passive each meeting can cost a sleep and a
  * wake-up (perf stat, 10^5 particles on 2 threads: 5.0 context switches
- * per step, against 7.1). Returns 1 if x came out of order (then only the
- * predictor is done: the caller sorts and goes on), else 0 with *checks
- * filled. */
+ * per step, against 7.1). The cut is p->shares, rebalanced after the
+ * region from the time each thread took to the end of its sweep
+ * (shares.h). Returns 1 if x came out of order (then only the predictor
+ * is done: the caller sorts and goes on), else 0 with *checks filled. */
 static int step_by_shares(const struct params *par, struct particles *p,
                           double dt, enum force_store store,
                           struct step_checks *checks) {
   const int n = p->n;
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-  double dt_min = HUGE_VAL;
+  const struct shares *const cut = &p->shares; /* not changed in the region */
+  double dt_min = HUGE_VAL, busy[SHARES_MAX_THREADS];
   int healthy = 1, team = 1, disorder = 0;
 #pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
   {
+    const double begun = parallel_seconds();
+    const int thread = parallel_thread(), threads = parallel_threads();
     int start, end;
-    parallel_share(n, STENCIL_BLOCK, &start, &end);
+    shares_of(cut, n, thread, threads, &start, &end);
     if (predict_share(p, dt, evolve_u, evolve_alpha, start, end)) {
 #pragma omp atomic update
       disorder |= 1;
     }
 #pragma omp barrier
-    const int threads = parallel_threads();
-    if (parallel_thread() == 0)
+    if (thread == 0)
       team = threads;
     /* disorder is only written before the barrier: all threads agree */
-    if (!(disorder || shares_out_of_order(p, threads))) {
-      derivs_share(par, p, store); /* (5) */
+    if (!(disorder || shares_out_of_order(p, cut, threads))) {
+      derivs_share(par, p, store, cut); /* (5) */
+      if (thread < SHARES_MAX_THREADS)
+        busy[thread] = parallel_seconds() - begun;
+      derivs_share_end(par, p, store, cut);
       finish_share(par, p, dt, start, end, &dt_min, &healthy);
     }
   }
-  if (disorder || shares_out_of_order(p, team))
+  if (disorder || shares_out_of_order(p, cut, team))
     return 1;
-  *checks = finish_checks(par, p, team, dt_min, healthy);
+  *checks = finish_checks(par, p, cut, team, dt_min, healthy);
+  if (p->shares.team == team && p->shares.nblocks == stencil_blocks(n))
+    shares_rebalance(&p->shares, busy);
+  else
+    shares_reset(&p->shares, n, team);
   return 0;
 }
 

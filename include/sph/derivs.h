@@ -21,14 +21,20 @@ int derivs(const struct params *par, const struct problem *prob,
  * particles already in order of x: when there are no ghosts and density
  * is blockwise, derivs_by_shares sets p up for it (and records what store
  * keeps) and returns 1, and then every thread of the region (or the one
- * thread outside one) calls derivs_share. It does the thread's share of
- * the particles (parallel.h), with barriers inside where it needs other
- * shares' results; on return the thread's own particles are done, the
- * others' only after a barrier. Else 0: call derivs. */
+ * thread outside one) calls derivs_share, then derivs_share_end. They do
+ * the thread's share of the particles (shares_of with s, which the
+ * region must not change), with barriers inside where they need other
+ * shares' results: the density of the share's first and last blocks,
+ * then the sweep (derivs_share); a barrier, and the pair loop again if a
+ * gather width exceeds a block (derivs_share_end). On return the
+ * thread's own particles are done, the others' only after a barrier.
+ * Else 0: call derivs. */
 int derivs_by_shares(const struct params *par, const struct problem *prob,
                      struct particles *p, enum force_store store);
 void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store);
+                  enum force_store store, const struct shares *s);
+void derivs_share_end(const struct params *par, struct particles *p,
+                      enum force_store store, const struct shares *s);
 
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this

@@ -13,9 +13,12 @@
 #include <omp.h>
 static inline int parallel_threads(void) { return omp_get_num_threads(); }
 static inline int parallel_thread(void) { return omp_get_thread_num(); }
+/* Wall-clock seconds from some fixed time (0 without OpenMP). */
+static inline double parallel_seconds(void) { return omp_get_wtime(); }
 #else
 static inline int parallel_threads(void) { return 1; }
 static inline int parallel_thread(void) { return 0; }
+static inline double parallel_seconds(void) { return 0.0; }
 #endif
 
 /* Thread t of threads' share [*start, *end) of items [0, n), cut at

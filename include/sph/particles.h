@@ -4,6 +4,8 @@
 #ifndef SPH_PARTICLES_H
 #define SPH_PARTICLES_H
 
+#include "sph/shares.h"
+
 #include <stddef.h>
 
 struct timestep_rates;
@@ -65,6 +67,9 @@ struct particles {
   /* Per block of DIAG_BLOCK real particles (diag.h): the ev.txt sums the
    * end of the step takes (integrate.c), added in block order. */
   struct diag_sums *block_sums;
+  /* The threads' cut of the particles in a step's one parallel region,
+   * kept from step to step (shares.h). */
+  struct shares shares;
 };
 
 /* Allocates every array for capacity particles, zeroed. Returns 0 or -1. */
