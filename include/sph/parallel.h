@@ -34,10 +34,12 @@ static inline void parallel_share_of(int n, int block, int t, int threads,
 
 /* The calling thread's share. The passes of a step (the predictor, the
  * sweep of density and pair loop, the end of the step) all cut the
- * particles so, in blocks of STENCIL_BLOCK, so that each thread works on
- * the same particles in every pass and finds them in its own caches: on
- * this machine a cache line takes about 450 ns to go from one core to the
- * other and back (make bench-pingpong). */
+ * particles one way, in blocks of STENCIL_BLOCK, so that each thread works
+ * on the same particles in every pass and finds them in its own caches:
+ * on this machine a cache line takes about 450 ns to go from one core to
+ * the other and back (make bench-pingpong). This even cut is the one of
+ * steps in several regions; a step in one region moves its cut with the
+ * threads' speeds (shares.h). */
 static inline void parallel_share(int n, int block, int *start, int *end) {
   parallel_share_of(n, block, parallel_thread(), parallel_threads(), start,
                     end);
