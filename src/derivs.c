@@ -41,8 +41,8 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
 /* Density and the pair loop in one sweep over the blocks (when density is
  * blockwise), so that a block's pair loop reads the x, m, 1/h and rho
  * that the density of it and its neighbours has just left in cache. Each
- * thread takes its share of the blocks [first, stop) (parallel.h: the
- * particles it has in the predictor and the end of the step too): the
+ * thread takes its share of the blocks [first, stop) (shares_of with s:
+ * the particles it has in the predictor and the end of the step too): the
  * density of its first and last block first (the neighbours of other
  * threads' shares), then the others in order with the pair loop one block
  * behind. Every block's numbers are those of the two separate passes, on
@@ -55,7 +55,8 @@ void derivs_share(const struct params *par, struct particles *p,
                   enum force_store store, const struct shares *s) {
   int start, end;
   shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
-  const int first = start / STENCIL_BLOCK, stop = stencil_blocks(end);
+  const int first = start / STENCIL_BLOCK; /* [first, stop): none if empty */
+  const int stop = end > start ? stencil_blocks(end) : first;
   if (stop > first)
     density_block(par, p, first, after_density);
   if (stop - 1 > first)
@@ -91,8 +92,9 @@ static void set_kernel(const struct params *par, struct particles *p) {
   p->support = kernel_info(par->kernel)->support;
 }
 
-int derivs_by_shares(const struct params *par, const struct problem *prob,
-                     struct particles *p, enum force_store store) {
+int derivs_prepare_shares(const struct params *par,
+                          const struct problem *prob, struct particles *p,
+                          enum force_store store) {
   if (prob->periodic || p->nghost != 0 || !density_blockwise(par, 0))
     return 0;
   set_kernel(par, p);

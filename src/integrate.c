@@ -157,8 +157,8 @@ static void predict_range(struct particles *p, double dt, int evolve_u,
 }
 
 /* Where thread t's share of the step's passes starts, in a team of team
- * (by the cut cut, shares.h; NULL: the even cut of parallel.h): after the
- * region, for what crosses two shares. */
+ * (by the cut in *cut, shares.h; NULL: the even cut of parallel.h): for
+ * what crosses two shares. */
 static int share_start(const struct shares *cut, int n, int t, int team) {
   int start, end;
   shares_of(cut, n, t, team, &start, &end);
@@ -309,7 +309,7 @@ static struct step_checks integrate_finish(const struct params *par,
   return finish_checks(par, p, NULL, team, dt_min, healthy);
 }
 
-/* The whole step in one parallel region, when derivs_by_shares: each
+/* The whole step in one parallel region, when derivs_prepare_shares: each
  * thread predicts its share, and after a barrier every thread checks the
  * order of x of all shares (the same answer on all). In order, each goes
  * on with its share of derivs and of the end of the step. A step's
@@ -318,8 +318,9 @@ static struct step_checks integrate_finish(const struct params *par,
  * and under OMP_WAIT_POLICY=passive each meeting can cost a sleep and a
  * wake-up (perf stat, 10^5 particles on 2 threads: 5.0 context switches
  * per step, against 7.1). The cut is p->shares, rebalanced after the
- * region from the time each thread took to the end of its sweep
- * (shares.h). Returns 1 if x came out of order (then only the predictor
+ * region from the time at which each thread ended its sweep, counted from
+ * one clock reading before the region (shares.h; omp_get_wtime is one
+ * clock for all threads in libgomp: CLOCK_MONOTONIC). Returns 1 if x came out of order (then only the predictor
  * is done: the caller sorts and goes on), else 0 with *checks filled. */
 static int step_by_shares(const struct params *par, struct particles *p,
                           double dt, enum force_store store,
@@ -330,16 +331,16 @@ static int step_by_shares(const struct params *par, struct particles *p,
   const struct shares *const cut = &p->shares; /* not changed in the region */
   double dt_min = HUGE_VAL, busy[SHARES_MAX_THREADS];
   int healthy = 1, team = 1, disorder = 0;
+  const double begun = parallel_seconds();
 #pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
   {
-    const double begun = parallel_seconds();
     const int thread = parallel_thread(), threads = parallel_threads();
     int start, end;
     shares_of(cut, n, thread, threads, &start, &end);
     if (predict_share(p, dt, evolve_u, evolve_alpha, start, end)) {
-#pragma omp atomic update
-      disorder |= 1;
+#pragma omp atomic write
+      disorder = 1;
     }
 #pragma omp barrier
     if (thread == 0)
@@ -370,7 +371,7 @@ int integrate_step_checked(const struct params *par,
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
   swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
-  if (derivs_by_shares(par, prob, p, store)) {
+  if (derivs_prepare_shares(par, prob, p, store)) {
     if (step_by_shares(par, p, dt, store, checks) == 0)
       return 0;
     p->x_in_order = 0; /* predicted, and to be sorted by derivs */

@@ -2,7 +2,10 @@
  * particles among the threads (p->shares, shares.h, which moves with the
  * threads' speeds): steps of Sod under cuts skewed towards either end
  * give, bit for bit, the state and the checks (timestep, health, ev.txt
- * sums) of the same steps under the even cut, on 2 and 3 threads. */
+ * sums) of the same steps under the even cut, on 2 and 3 threads; so
+ * does a step in which a particle crosses its neighbour at the skewed
+ * cut's first boundary (found only by the check across shares, which
+ * then sends the step to the sort). */
 #include "sph/integrate.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
@@ -19,6 +22,7 @@
       "nmax=20000", "eos=adiabatic", "nbound=6", "avswitch=mm97"
 
 enum { STEPS = 5 };
+static const double DT = 2e-6;
 
 static void set_threads(int threads) {
 #ifdef _OPENMP
@@ -39,13 +43,21 @@ static int same_checks(const struct step_checks *a,
          memcmp(&a->sums, &b->sums, sizeof a->sums) == 0;
 }
 
-/* STEPS steps with the cut held at first_share blocks for thread 0 (and
- * the rest even), or even when first_share is 0; the checks of the last. */
-static void run(struct particles *p, struct step_checks *last, int threads,
-                int first_share) {
+/* steps steps with the cut held at first_share blocks for thread 0 (and
+ * the rest even), or even when first_share is 0; the checks of the last.
+ * With cross, the particle before block first_share first moves 1.5 gaps
+ * to the right in the first step. 0 if a step failed or the region had
+ * fewer threads than asked (the cut is then not used). */
+static int run(struct particles *p, struct step_checks *last, int threads,
+               int first_share, int cross_at, int steps) {
   struct params par;
   const struct problem *prob = SIM_START(&par, p, CUT_SETUP);
-  for (int k = 0; k < STEPS; k++) {
+  int ok = 1;
+  if (cross_at > 0) {
+    const int i = cross_at * STENCIL_BLOCK - 1;
+    p->v[i] = 1.5 * (p->x[i + 1] - p->x[i]) / DT;
+  }
+  for (int k = 0; k < steps && ok; k++) {
     shares_reset(&p->shares, p->n, threads);
     if (first_share > 0) {
       p->shares.cut[1] = first_share;
@@ -54,19 +66,21 @@ static void run(struct particles *p, struct step_checks *last, int threads,
             first_share + (p->shares.nblocks - first_share) * (t - 1) /
                               (threads - 1);
     }
-    if (integrate_step_checked(&par, prob, p, 2e-6, FORCE_STORE_ALL,
-                               last) != 0)
-      fprintf(stderr, "test_cut: a step failed\n");
+    ok = integrate_step_checked(&par, prob, p, DT, FORCE_STORE_ALL, last) ==
+         0;
+    ok = ok && p->shares.team == threads; /* set after the region */
   }
+  return ok;
 }
 
-static int same_as_even(int threads, int first_share) {
+static int same_as_even(int threads, int first_share, int cross, int steps) {
   struct particles even, skewed;
   struct step_checks c_even, c_skewed;
-  run(&even, &c_even, threads, 0);
-  run(&skewed, &c_skewed, threads, first_share);
+  const int cross_at = cross ? first_share : 0;
+  int ok = run(&even, &c_even, threads, 0, cross_at, steps) &&
+           run(&skewed, &c_skewed, threads, first_share, cross_at, steps);
   const int n = even.n;
-  int ok = skewed.n == n && same_checks(&c_even, &c_skewed);
+  ok = ok && skewed.n == n && same_checks(&c_even, &c_skewed);
   const double *const a[] = {even.x, even.v, even.u, even.rho, even.h,
                              even.a, even.dudt, even.alpha, even.dalpha,
                              even.divv, even.vsig};
@@ -80,19 +94,32 @@ static int same_as_even(int threads, int first_share) {
   return ok;
 }
 
+static int setup_blocks(void) {
+  struct params par;
+  struct particles p;
+  SIM_START(&par, &p, CUT_SETUP);
+  const int nblocks = stencil_blocks(p.n);
+  particles_free(&p);
+  return nblocks;
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
-  const int nblocks = stencil_blocks(18749);
+  const int nblocks = setup_blocks();
   for (int threads = 2; threads <= 3; threads++) {
     set_threads(threads);
     const int firsts[] = {1, 5, nblocks / 3 + 1, nblocks - threads};
+    char name[160];
     for (int k = 0; k < 4; k++) {
-      char name[128];
       snprintf(name, sizeof name, "%d threads, thread 0 with %d of %d "
                "blocks: bitwise the even cut's %d steps", threads,
                firsts[k], nblocks, STEPS);
-      check_true(&t, name, same_as_even(threads, firsts[k]));
+      check_true(&t, name, same_as_even(threads, firsts[k], 0, STEPS));
     }
+    snprintf(name, sizeof name, "%d threads, a crossing at the boundary of "
+             "a cut at %d blocks: bitwise the even cut's step", threads,
+             firsts[2]);
+    check_true(&t, name, same_as_even(threads, firsts[2], 1, 1));
   }
   return check_summary(&t, "test_cut");
 }

@@ -19,8 +19,8 @@ int derivs(const struct params *par, const struct problem *prob,
 
 /* derivs by the threads of a parallel region that the caller opens, for
  * particles already in order of x: when there are no ghosts and density
- * is blockwise, derivs_by_shares sets p up for it (and records what store
- * keeps) and returns 1, and then every thread of the region (or the one
+ * is blockwise, derivs_prepare_shares sets p up for it (and records what
+ * store keeps) and returns 1, and then every thread of the region (or the one
  * thread outside one) calls derivs_share, then derivs_share_end. They do
  * the thread's share of the particles (shares_of with s, which the
  * region must not change), with barriers inside where they need other
@@ -29,8 +29,9 @@ int derivs(const struct params *par, const struct problem *prob,
  * gather width exceeds a block (derivs_share_end). On return the
  * thread's own particles are done, the others' only after a barrier.
  * Else 0: call derivs. */
-int derivs_by_shares(const struct params *par, const struct problem *prob,
-                     struct particles *p, enum force_store store);
+int derivs_prepare_shares(const struct params *par,
+                          const struct problem *prob, struct particles *p,
+                          enum force_store store);
 void derivs_share(const struct params *par, struct particles *p,
                   enum force_store store, const struct shares *s);
 void derivs_share_end(const struct params *par, struct particles *p,

@@ -34,7 +34,7 @@ int integrate_step(const struct params *par, const struct problem *prob,
  * each thread its share, keeping their values: for a run to call before
  * its first step, which would otherwise pay for the kernel's zeroing of
  * them (at 10^7 particles on 1 thread, 5 steps took 34.3 ns per particle
- * and step against 27.6 for 15). */
+ * and step without it, 28.2 with it). */
 void integrate_touch(const struct params *par, struct particles *p);
 
 /* What integrate_step_checked learns of the new state on its way. */

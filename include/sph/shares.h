@@ -2,7 +2,7 @@
  * region (integrate.c), moved from step to step so that the threads end
  * their sweeps together. On a shared host one vCPU can run slower than
  * the other for tens of steps; with the even cut of parallel_share the
- * other then waits at the sweep's last barrier (1-2 ms of a 20 ms step
+ * other then waits at the sweep's last barrier (0.5-6 ms of a 20 ms step
  * at 10^6 particles, for stretches of 10 steps and more). The results do
  * not depend on the cut: every block's numbers are the same whichever
  * thread makes them. */
@@ -28,10 +28,12 @@ void shares_of(const struct shares *s, int n, int t, int team, int *start,
 void shares_reset(struct shares *s, int n, int team);
 
 /* Moves each boundary of the cut halfway towards where it would have
- * had to be for every thread to take the same time at the speed it had
- * (busy[t] seconds for its blocks), so that a slower thread gets fewer
- * blocks. Every thread keeps at least one block (if there are as many).
- * No change if a busy time is not positive (no clock). */
+ * had to be for every thread to end at the same time at the speed it had
+ * (its blocks in busy[t] seconds: the step's region times from one clock
+ * reading before it to the end of the thread's sweep), so that a slower
+ * thread gets fewer blocks. Every thread keeps at least one block. No
+ * change if a busy time is not positive (no clock) or a share is empty
+ * (fewer blocks than threads). */
 void shares_rebalance(struct shares *s, const double *busy);
 
 #endif
