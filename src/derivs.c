@@ -27,15 +27,27 @@ void derivs_set_constant_alpha(const struct params *par, struct particles *p) {
     p->alpha[i] = par->alpha;
 }
 
+/* Block b's pair loop, then the switch's rates of its particles (they
+ * need its div v). */
+static void pair_loop_block(const struct params *par, struct particles *p,
+                            int b, enum force_store store) {
+  force_block(par, p, b, store);
+  force_switch_rates(par, p, b * STENCIL_BLOCK, stencil_block_stop(p->n, b));
+}
+
 /* Block b's pair loop in the sweep, with its pair width from its
  * neighbours' gather widths; none if that is wider than a block (it would
- * reach blocks whose density may not be done: the sweep does it again). */
+ * reach blocks whose density may not be done: derivs_share_end does it
+ * again). Then after, if any. */
 static void sweep_force(const struct params *par, struct particles *p, int b,
-                        enum force_store store) {
+                        enum force_store store,
+                        const struct derivs_after *after) {
   p->pair_width[b] =
       stencil_pair_width_near(p->gather_width, stencil_blocks(p->n), b);
   if (p->pair_width[b] <= STENCIL_BLOCK)
-    force_block(par, p, b, store);
+    pair_loop_block(par, p, b, store);
+  if (after)
+    after->fn(after->ctx, b);
 }
 
 /* Density and the pair loop in one sweep over the blocks (when density is
@@ -49,10 +61,13 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * any number of threads. The pair widths from the neighbours only are
  * right while no gather width exceeds a block; else the pair loop is done
  * again with the widths of all blocks (rare: h changing by a factor of
- * about 100): derivs_share_end, after a barrier, with the switch's rates
- * of the share, which need its div v. */
+ * about 100): derivs_share_end, after a barrier. Each block's pair loop
+ * is followed by the switch's rates of its particles (they need its div
+ * v) and by after, which the end of the step uses to run one block
+ * behind. */
 void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store, const struct shares *s) {
+                  enum force_store store, const struct shares *s,
+                  const struct derivs_after *after) {
   int start, end;
   shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
   const int first = start / STENCIL_BLOCK; /* [first, stop): none if empty */
@@ -65,26 +80,24 @@ void derivs_share(const struct params *par, struct particles *p,
   int next = first; /* the next block of the pair loop */
   for (int b = first + 1; b < stop - 1; b++) {
     density_block(par, p, b, after_density);
-    sweep_force(par, p, next++, store); /* block b - 1 */
+    sweep_force(par, p, next++, store, after); /* block b - 1 */
   }
   while (next < stop)
-    sweep_force(par, p, next++, store);
+    sweep_force(par, p, next++, store, after);
 }
 
-void derivs_share_end(const struct params *par, struct particles *p,
-                      enum force_store store, const struct shares *s) {
+int derivs_share_end(const struct params *par, struct particles *p,
+                     enum force_store store) {
   const int nblocks = stencil_blocks(p->n);
 #pragma omp barrier
-  if (stencil_widest(p->gather_width, nblocks) > STENCIL_BLOCK) {
+  if (stencil_widest(p->gather_width, nblocks) <= STENCIL_BLOCK)
+    return 0;
 #pragma omp single
-    density_pair_widths(p);
+  density_pair_widths(p);
 #pragma omp for schedule(static)
-    for (int b = 0; b < nblocks; b++)
-      force_block(par, p, b, store);
-  }
-  int start, end;
-  shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
-  force_switch_rates(par, p, start, end);
+  for (int b = 0; b < nblocks; b++)
+    pair_loop_block(par, p, b, store);
+  return 1;
 }
 
 static void set_kernel(const struct params *par, struct particles *p) {
@@ -111,8 +124,8 @@ int derivs(const struct params *par, const struct problem *prob,
   if (density_blockwise(par, prob->periodic) && p->nghost == 0) {
 #pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
     { /* (1), (7), then (2), (8)-(10) */
-      derivs_share(par, p, store, NULL);
-      derivs_share_end(par, p, store, NULL);
+      derivs_share(par, p, store, NULL, NULL);
+      derivs_share_end(par, p, store);
     }
     force_record_store(par, p, store);
     return 0;
@@ -173,12 +186,12 @@ int derivs_state_healthy(const struct particles *p, int start, int end) {
 }
 
 int derivs_step_healthy(const struct params *par, const struct particles *p,
-                        int start, int end) {
+                        const double *u_of, int start, int end) {
   const int adiabatic = par->eos == EOS_ADIABATIC;
   const double floor_u = adiabatic ? 0.0 : -HUGE_VAL;
   const double floor_P = adiabatic ? 0.0 : -HUGE_VAL;
   const struct eos_law eos = eos_law_of(par);
-  const double *restrict u = p->u, *restrict a = p->a, *restrict rho = p->rho;
+  const double *restrict u = u_of, *restrict a = p->a, *restrict rho = p->rho;
   double healthy = 1.0;
 #pragma omp simd reduction(min : healthy)
   for (int i = start; i < end; i++) {
@@ -202,7 +215,7 @@ static int all_healthy(const struct params *par, const struct particles *p) {
   for (int start = 0; start < n; start += chunk) {
     const int end = start + chunk < n ? start + chunk : n;
     healthy = derivs_state_healthy(p, start, end) &&
-              derivs_step_healthy(par, p, start, end) && healthy;
+              derivs_step_healthy(par, p, p->u, start, end) && healthy;
   }
   return healthy;
 }

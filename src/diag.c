@@ -36,8 +36,14 @@ static inline void lane_add(const double *restrict m, const double *restrict v,
 
 struct diag_sums diag_sums_of(const struct particles *p, int start,
                               int end) {
-  const double *restrict m = p->m, *restrict v = p->v, *restrict u = p->u;
-  const double *restrict rho = p->rho;
+  return diag_sums_of_arrays(p->m, p->v, p->u, p->rho, start, end);
+}
+
+struct diag_sums diag_sums_of_arrays(const double *restrict m,
+                                     const double *restrict v,
+                                     const double *restrict u,
+                                     const double *restrict rho, int start,
+                                     int end) {
   double ekin[DIAG_LANES] = {0.0}, etherm[DIAG_LANES] = {0.0};
   double px[DIAG_LANES] = {0.0}, rhomax[DIAG_LANES] = {0.0};
   const int whole = start + (end - start) / DIAG_LANES * DIAG_LANES;

@@ -63,12 +63,14 @@ double integrate_timestep(const struct params *par,
  * alpha jumps up to alpha_loc, or else decays towards it on the time
  * H / (2 l v_sig), l = avdecay; never below alphamin. v_sig is recovered
  * from the timestep's signal speed of force.c, alpha' cs - beta' v.r_hat. */
-static void switch_cd10(const struct params *par, struct particles *p,
-                        double dt, int start, int end) {
+static void switch_cd10(const struct params *par, const struct particles *p,
+                        double *alpha_out, double dt, int start, int end) {
   const double beta_dt = timestep_signal_beta(par->beta);
   for (int i = start; i < end; i++) {
-    if (p->type[i] != PARTICLE_GAS)
+    if (p->type[i] != PARTICLE_GAS) {
+      alpha_out[i] = p->alpha[i];
       continue;
+    }
     const double alpha_dt = timestep_signal_alpha(p->alpha[i]);
     const double cs = eos_sound_speed(par, p->rho[i], p->u[i]);
     const double approach = fmax(p->vsig[i] - alpha_dt * cs, 0.0) / beta_dt;
@@ -79,10 +81,10 @@ static void switch_cd10(const struct params *par, struct particles *p,
     const double alpha_loc =
         fmax(par->alpha * h2a / (vsig * vsig + h2a), par->alphamin);
     if (p->alpha[i] < alpha_loc)
-      p->alpha[i] = alpha_loc;
+      alpha_out[i] = alpha_loc;
     else
-      p->alpha[i] = alpha_loc + (p->alpha[i] - alpha_loc) *
-                                    exp(-2.0 * par->avdecay * vsig * dt / support);
+      alpha_out[i] = alpha_loc + (p->alpha[i] - alpha_loc) *
+                                     exp(-2.0 * par->avdecay * vsig * dt / support);
   }
 }
 
@@ -92,15 +94,33 @@ static void swap_arrays(double **a, double **b) {
   *b = t;
 }
 
-/* The rates of the step become a0, dudt0, ...: the arrays trade places
- * instead of being copied, and derivs fills the others anew. (The sort
- * in derivs moves both alike, so a second swap undoes the first.) */
-static void swap_rates(struct particles *p, int evolve_alpha) {
-  swap_arrays(&p->a, &p->a0);
-  swap_arrays(&p->dudt, &p->dudt0);
-  swap_arrays(&p->divv, &p->divv0);
-  if (evolve_alpha)
-    swap_arrays(&p->dalpha, &p->dalpha0);
+/* Where the end of the step writes v, u and alpha: beside the predicted
+ * ones, which the pair loop of a neighbouring block may still read (the
+ * end of the step runs inside the sweep), and which stay whole for the
+ * pair loop done again when a gather width exceeds a block. end_swap then
+ * trades them. u and alpha only where they change. */
+struct step_out {
+  double *v, *u, *alpha;
+};
+
+static int alpha_changes(const struct params *par) {
+  return par->avswitch != AVSWITCH_NONE;
+}
+
+static struct step_out step_out_of(const struct params *par,
+                                   const struct particles *p) {
+  const struct step_out out = {
+      p->v_new, par->eos == EOS_ADIABATIC ? p->u_new : p->u,
+      alpha_changes(par) ? p->alpha_new : p->alpha};
+  return out;
+}
+
+static void end_swap(const struct params *par, struct particles *p) {
+  swap_arrays(&p->v, &p->v_new);
+  if (par->eos == EOS_ADIABATIC)
+    swap_arrays(&p->u, &p->u_new);
+  if (alpha_changes(par))
+    swap_arrays(&p->alpha, &p->alpha_new);
 }
 
 /* Writes one element of every 4 KiB of array's [start, end) back, so
@@ -115,16 +135,32 @@ static void touch_range(double *array, int start, int end) {
 }
 
 void integrate_touch(const struct params *par, struct particles *p) {
-  const int n = p->n, evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  const int n = p->n;
+  const int evolve_u = par->eos == EOS_ADIABATIC;
+  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  double *const partners[] = {p->a0,     p->dudt0, p->divv0, p->v_new,
+                              p->u_new,  p->alpha_new, p->dalpha0};
+  const int used[] = {1, 1, 1, 1, evolve_u, alpha_changes(par), evolve_alpha};
+  enum { NPARTNERS = sizeof partners / sizeof partners[0] };
 #pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
   {
     int start, end;
     parallel_share(n, STENCIL_BLOCK, &start, &end);
-    double *const partners[] = {p->a0, p->dudt0, p->divv0, p->dalpha0};
-    const int count = evolve_alpha ? 4 : 3;
-    for (int k = 0; k < count; k++)
-      touch_range(partners[k], start, end);
+    for (int k = 0; k < NPARTNERS; k++)
+      if (used[k])
+        touch_range(partners[k], start, end);
   }
+}
+
+/* The rates of the step become a0, dudt0, ...: the arrays trade places
+ * instead of being copied, and derivs fills the others anew. (The sort
+ * in derivs moves both alike, so a second swap undoes the first.) */
+static void swap_rates(struct particles *p, int evolve_alpha) {
+  swap_arrays(&p->a, &p->a0);
+  swap_arrays(&p->dudt, &p->dudt0);
+  swap_arrays(&p->divv, &p->divv0);
+  if (evolve_alpha)
+    swap_arrays(&p->dalpha, &p->dalpha0);
 }
 
 /* The predictor (3), (4) of particles [start, end), for u and alpha as
@@ -211,26 +247,30 @@ static int integrate_predict(struct particles *p, double dt, int evolve_u,
   return !(disorder || shares_out_of_order(p, NULL, team));
 }
 
-/* The corrector (6) of particles [start, end), for u and alpha as for v
- * (in loops of their own, as in predict_range). */
-static void integrate_correct(struct particles *p, double dt, int evolve_u,
+/* The corrector (6) of particles [start, end) into out, for u and alpha
+ * as for v (in loops of their own, as in predict_range). */
+static void integrate_correct(const struct particles *p,
+                              struct step_out out, double dt, int evolve_u,
                               int evolve_alpha, int start, int end) {
-  double *restrict v = p->v, *restrict u = p->u, *restrict alpha = p->alpha;
+  const double *restrict v = p->v, *restrict u = p->u;
+  const double *restrict alpha = p->alpha;
+  double *restrict v_out = out.v, *restrict u_out = out.u;
+  double *restrict alpha_out = out.alpha;
   const double *restrict a = p->a, *restrict a0 = p->a0;
   const double *restrict dudt = p->dudt, *restrict dudt0 = p->dudt0;
   const double *restrict dalpha = p->dalpha, *restrict dalpha0 = p->dalpha0;
 #pragma omp simd
   for (int i = start; i < end; i++)
-    v[i] += 0.5 * dt * (a[i] - a0[i]); /* (6) */
+    v_out[i] = v[i] + 0.5 * dt * (a[i] - a0[i]); /* (6) */
   if (evolve_u) {
 #pragma omp simd
     for (int i = start; i < end; i++)
-      u[i] += 0.5 * dt * (dudt[i] - dudt0[i]);
+      u_out[i] = u[i] + 0.5 * dt * (dudt[i] - dudt0[i]);
   }
   if (evolve_alpha) {
 #pragma omp simd
     for (int i = start; i < end; i++)
-      alpha[i] += 0.5 * dt * (dalpha[i] - dalpha0[i]);
+      alpha_out[i] = alpha[i] + 0.5 * dt * (dalpha[i] - dalpha0[i]);
   }
 }
 
@@ -240,16 +280,16 @@ static void integrate_correct(struct particles *p, double dt, int evolve_u,
  * the checks of the new state (the next timestep into *dt_min, the health
  * check's fast pass into *healthy) while they are in cache. */
 static void finish_range(const struct params *par, struct particles *p,
-                         double dt, int start, int end, double *dt_min,
-                         int *healthy) {
+                         struct step_out out, double dt, int start, int end,
+                         double *dt_min, int *healthy) {
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
   if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
-    switch_cd10(par, p, dt, start, end);
-  integrate_correct(p, dt, evolve_u, evolve_alpha, start, end);
+    switch_cd10(par, p, out.alpha, dt, start, end);
+  integrate_correct(p, out, dt, evolve_u, evolve_alpha, start, end);
   const double dt_b = blocks_timestep(p, start, end);
   *dt_min = dt_b < *dt_min ? dt_b : *dt_min;
-  *healthy = derivs_step_healthy(par, p, start, end) &&
+  *healthy = derivs_step_healthy(par, p, out.u, start, end) &&
              blocks_state_healthy(p, start, end) && *healthy;
 }
 
@@ -260,12 +300,14 @@ static void finish_share(const struct params *par, struct particles *p,
                          double dt, int start, int end, double *dt_min,
                          int *healthy) {
   const int n = p->n;
+  const struct step_out out = step_out_of(par, p);
   for (int from = start; from < end;) {
     const int b = from / END_BLOCK, block_end = end_block_stop(n, b);
     const int to = block_end < end ? block_end : end;
-    finish_range(par, p, dt, from, to, dt_min, healthy);
+    finish_range(par, p, out, dt, from, to, dt_min, healthy);
     if (from == b * END_BLOCK && to == block_end)
-      p->block_sums[b] = diag_sums_of(p, from, to);
+      p->block_sums[b] =
+          diag_sums_of_arrays(p->m, out.v, out.u, p->rho, from, to);
     from = to;
   }
 }
@@ -306,7 +348,35 @@ static struct step_checks integrate_finish(const struct params *par,
       team = parallel_threads();
     finish_share(par, p, dt, start, end, &dt_min, &healthy);
   }
+  end_swap(par, p);
   return finish_checks(par, p, NULL, team, dt_min, healthy);
+}
+
+/* The end of the step of a thread's share [start, end) as its sweep goes
+ * (derivs_after): each end block, or the part of it in the share, once
+ * the pair loop of its last stencil block is done, so that the corrector
+ * reads a, v, u and rho from cache. */
+struct finish_as_swept {
+  const struct params *par;
+  struct particles *p;
+  double dt;
+  int end;  /* the share's end */
+  int done; /* the end of the step is done for [start, done) */
+  double dt_min;
+  int healthy;
+};
+
+static void finish_swept(void *ctx, int b) {
+  struct finish_as_swept *f = ctx;
+  const int n = f->p->n, swept = stencil_block_stop(n, b);
+  while (f->done < f->end) {
+    const int block_end = end_block_stop(n, f->done / END_BLOCK);
+    const int to = block_end < f->end ? block_end : f->end;
+    if (to > swept)
+      break;
+    finish_share(f->par, f->p, f->dt, f->done, to, &f->dt_min, &f->healthy);
+    f->done = to;
+  }
 }
 
 /* The whole step in one parallel region, when derivs_prepare_shares: each
@@ -347,15 +417,25 @@ static int step_by_shares(const struct params *par, struct particles *p,
       team = threads;
     /* disorder is only written before the barrier: all threads agree */
     if (!(disorder || shares_out_of_order(p, cut, threads))) {
-      derivs_share(par, p, store, cut); /* (5) */
+      struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
+      const struct derivs_after after = {finish_swept, &f};
+      derivs_share(par, p, store, cut, &after); /* (5), and (6) as it goes */
       if (thread < SHARES_MAX_THREADS)
         busy[thread] = parallel_seconds() - begun;
-      derivs_share_end(par, p, store, cut);
-      finish_share(par, p, dt, start, end, &dt_min, &healthy);
+      if (derivs_share_end(par, p, store)) { /* new a: (6) again */
+        f.done = start;
+        f.dt_min = HUGE_VAL;
+        f.healthy = 1;
+      }
+      if (f.done < end)
+        finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
+      dt_min = f.dt_min;
+      healthy = f.healthy;
     }
   }
   if (disorder || shares_out_of_order(p, cut, team))
     return 1;
+  end_swap(par, p);
   *checks = finish_checks(par, p, cut, team, dt_min, healthy);
   if (p->shares.team == team && p->shares.nblocks == stencil_blocks(n))
     shares_rebalance(&p->shares, busy);

@@ -23,6 +23,8 @@ static const size_t DOUBLE_FIELDS[] = {
     offsetof(struct particles, omega),    offsetof(struct particles, alpha),
     offsetof(struct particles, dalpha),   offsetof(struct particles, dalpha0),
     offsetof(struct particles, divv),     offsetof(struct particles, divv0),
+    offsetof(struct particles, v_new),    offsetof(struct particles, u_new),
+    offsetof(struct particles, alpha_new),
 };
 static const size_t INT_FIELDS[] = {
     offsetof(struct particles, type),

@@ -5,7 +5,11 @@
  * sums) of the same steps under the even cut, on 2 and 3 threads; so
  * does a step in which a particle crosses its neighbour at the skewed
  * cut's first boundary (found only by the check across shares, which
- * then sends the step to the sort). */
+ * then sends the step to the sort). The end of the step runs inside the
+ * sweep: v and u after a step must be the corrector (6) of the final
+ * accelerations, also when a gather width exceeds a block and the pair
+ * loop is done again after the sweep (a cluster of particles packed
+ * beside normal ones, whose supports then cover the whole cluster). */
 #include "sph/integrate.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
@@ -15,6 +19,7 @@
 #include "sim.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define CUT_SETUP                                                          \
@@ -94,6 +99,46 @@ static int same_as_even(int threads, int first_share, int cross, int steps) {
   return ok;
 }
 
+/* One step after 300 particles from block 20 on are packed into a gap of
+ * 1e-4 of their spacing: v and u are (6) of the step's final a and du/dt,
+ * bit for bit, and the gather widths did exceed a block. */
+static int corrector_of_final_rates(int threads) {
+  struct params par;
+  struct particles p;
+  const struct problem *prob = SIM_START(&par, &p, CUT_SETUP);
+  const int first = 20 * STENCIL_BLOCK, count = 300;
+  const double dx = p.x[first + 1] - p.x[first];
+  for (int k = 1; k < p.n - first; k++)
+    p.x[first + k] = k < count ? p.x[first] + k * 1e-4 * dx
+                               : p.x[first + k] - (count - 1) * dx;
+  set_threads(threads);
+  int ok = derivs(&par, prob, &p, FORCE_STORE_ALL) == 0;
+  const int n = p.n;
+  double *before = malloc(4 * (size_t)n * sizeof *before);
+  ok = ok && before != NULL;
+  if (ok) {
+    memcpy(before, p.v, n * sizeof *before);
+    memcpy(before + n, p.a, n * sizeof *before);
+    memcpy(before + 2 * n, p.u, n * sizeof *before);
+    memcpy(before + 3 * n, p.dudt, n * sizeof *before);
+    const double dt = 1e-12;
+    ok = integrate_step(&par, prob, &p, dt) == 0 &&
+         stencil_widest(p.gather_width, stencil_blocks(n)) > STENCIL_BLOCK;
+    for (int i = 0; i < n && ok; i++) {
+      const double *v0 = before, *a0 = before + n;
+      const double *u0 = before + 2 * n, *du0 = before + 3 * n;
+      const double v_star = v0[i] + dt * a0[i], u_star = u0[i] + dt * du0[i];
+      const double v1 = v_star + 0.5 * dt * (p.a[i] - a0[i]);
+      const double u1 = u_star + 0.5 * dt * (p.dudt[i] - du0[i]);
+      ok = memcmp(&v1, &p.v[i], sizeof v1) == 0 &&
+           memcmp(&u1, &p.u[i], sizeof u1) == 0;
+    }
+  }
+  free(before);
+  particles_free(&p);
+  return ok;
+}
+
 static int setup_blocks(void) {
   struct params par;
   struct particles p;
@@ -120,6 +165,12 @@ int main(void) {
              "a cut at %d blocks: bitwise the even cut's step", threads,
              firsts[2]);
     check_true(&t, name, same_as_even(threads, firsts[2], 1, 1));
+  }
+  for (int threads = 1; threads <= 3; threads++) {
+    char name[128];
+    snprintf(name, sizeof name, "%d thread(s), a gather width over a block: "
+             "v and u are (6) of the final a and du/dt", threads);
+    check_true(&t, name, corrector_of_final_rates(threads));
   }
   return check_summary(&t, "test_cut");
 }

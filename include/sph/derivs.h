@@ -17,6 +17,14 @@
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store);
 
+/* What derivs_share calls once the pair loop of block b is done (with
+ * the switch's rates of its particles), for each block of the thread's
+ * share in increasing order: fn(ctx, b). */
+struct derivs_after {
+  void (*fn)(void *ctx, int b);
+  void *ctx;
+};
+
 /* derivs by the threads of a parallel region that the caller opens, for
  * particles already in order of x: when there are no ghosts and density
  * is blockwise, derivs_prepare_shares sets p up for it (and records what
@@ -25,17 +33,20 @@ int derivs(const struct params *par, const struct problem *prob,
  * the thread's share of the particles (shares_of with s, which the
  * region must not change), with barriers inside where they need other
  * shares' results: the density of the share's first and last blocks,
- * then the sweep (derivs_share); a barrier, and the pair loop again if a
- * gather width exceeds a block (derivs_share_end). On return the
- * thread's own particles are done, the others' only after a barrier.
- * Else 0: call derivs. */
+ * then the sweep (derivs_share, which calls after, if not NULL, as each
+ * block's pair loop is done); a barrier, and the pair loop of every block
+ * again if a gather width exceeds a block (derivs_share_end: then it
+ * returns 1, and what after did with the first results is to be done
+ * again). On return the thread's own particles are done, the others'
+ * only after a barrier. Else 0: call derivs. */
 int derivs_prepare_shares(const struct params *par,
                           const struct problem *prob, struct particles *p,
                           enum force_store store);
 void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store, const struct shares *s);
-void derivs_share_end(const struct params *par, struct particles *p,
-                      enum force_store store, const struct shares *s);
+                  enum force_store store, const struct shares *s,
+                  const struct derivs_after *after);
+int derivs_share_end(const struct params *par, struct particles *p,
+                     enum force_store store);
 
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this
@@ -57,11 +68,12 @@ struct derivs_failure derivs_check(const struct params *par,
 /* The fast test of particles [start, end), on the calling thread, in two
  * vectorised parts, each done while its quantities are in cache: x, h
  * and rho as the density step makes them (derivs records it per block in
- * p->state_healthy), then u, a, and P and cs from rho and u, after the
+ * p->state_healthy), then u (the array given: the corrector's, before
+ * it trades places with p->u), a, and P and cs from rho and u, after the
  * corrector. derivs_check() finds no failure among them iff both return
  * 1. */
 int derivs_state_healthy(const struct particles *p, int start, int end);
 int derivs_step_healthy(const struct params *par, const struct particles *p,
-                        int start, int end);
+                        const double *u, int start, int end);
 
 #endif

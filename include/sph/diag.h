@@ -32,6 +32,10 @@ struct diag_sums {
 
 /* The sums over particles [start, end): a block. */
 struct diag_sums diag_sums_of(const struct particles *p, int start, int end);
+/* The same of the arrays given (the end of the step's new v and u). */
+struct diag_sums diag_sums_of_arrays(const double *m, const double *v,
+                                     const double *u, const double *rho,
+                                     int start, int end);
 
 /* total, then block s (in block order). */
 struct diag_sums diag_sums_add(struct diag_sums total, struct diag_sums s);

@@ -40,6 +40,10 @@ struct particles {
   double *dalpha0; /* ... of the last step, leapfrog */
   double *divv;    /* velocity divergence, -(1/rho) sum m v_ab . grad W */
   double *divv0;   /* ... at the last step (avswitch = cd10) */
+  /* The corrector's v, u and alpha, eq. (6) (integrate.c): written beside
+   * the predicted ones, which the pair loop may still need, and traded
+   * with them at the end of the step (u, alpha only when they evolve). */
+  double *v_new, *u_new, *alpha_new;
   /* 1 if vsig and divv are of the last derivs call, 0 if it left them as
    * they were (force_compute's FORCE_STORE_RATES: a step with no output) */
   int vsig_divv_current;
