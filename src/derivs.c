@@ -63,8 +63,8 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * again with the widths of all blocks (rare: h changing by a factor of
  * about 100): derivs_share_end, after a barrier. Each block's pair loop
  * is followed by the switch's rates of its particles (they need its div
- * v) and by after, which the end of the step uses to run one block
- * behind. */
+ * v) and by after, which the end of the step uses to run on each end
+ * block as soon as its last stencil block's pair loop is done. */
 void derivs_share(const struct params *par, struct particles *p,
                   enum force_store store, const struct shares *s,
                   const struct derivs_after *after) {

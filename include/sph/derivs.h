@@ -19,7 +19,9 @@ int derivs(const struct params *par, const struct problem *prob,
 
 /* What derivs_share calls once the pair loop of block b is done (with
  * the switch's rates of its particles), for each block of the thread's
- * share in increasing order: fn(ctx, b). */
+ * share in increasing order: fn(ctx, b). Also for a block whose pair loop
+ * the sweep left out (too wide): derivs_share_end then does every pair
+ * loop again and returns 1. */
 struct derivs_after {
   void (*fn)(void *ctx, int b);
   void *ctx;

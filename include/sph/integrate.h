@@ -29,8 +29,9 @@ double integrate_timestep(const struct params *par, const struct particles *p);
 int integrate_step(const struct params *par, const struct problem *prob,
                    struct particles *p, double dt);
 
-/* Maps the pages of the arrays that swap_rates trades with those derivs
- * fills (a0, du/dt0, div v0, and dalpha0 for mm97) for particles [0, n),
+/* Maps the pages of the arrays that the step trades with those derivs and
+ * the corrector fill (a0, du/dt0, div v0, v_new; u_new if adiabatic,
+ * alpha_new with a switch, dalpha0 for mm97) for particles [0, n),
  * each thread its share, keeping their values: for a run to call before
  * its first step, which would otherwise pay for the kernel's zeroing of
  * them (at 10^7 particles on 1 thread, 5 steps took 34.3 ns per particle

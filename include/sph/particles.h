@@ -42,7 +42,8 @@ struct particles {
   double *divv0;   /* ... at the last step (avswitch = cd10) */
   /* The corrector's v, u and alpha, eq. (6) (integrate.c): written beside
    * the predicted ones, which the pair loop may still need, and traded
-   * with them at the end of the step (u, alpha only when they evolve). */
+   * with them at the end of the step (u when adiabatic, alpha whenever a
+   * switch changes it). */
   double *v_new, *u_new, *alpha_new;
   /* 1 if vsig and divv are of the last derivs call, 0 if it left them as
    * they were (force_compute's FORCE_STORE_RATES: a step with no output) */
