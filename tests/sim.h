@@ -3,6 +3,7 @@
 #define SPH_TESTS_SIM_H
 
 #include "sph/derivs.h"
+#include "sph/parallel.h"
 #include "sph/params.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
@@ -28,9 +29,29 @@ static inline const struct problem *sim_start(struct params *par,
   return prob;
 }
 
+/* The number of real particles the set-up of words makes. */
+static inline int sim_count(int nwords, char **words) {
+  struct params par;
+  struct particles p;
+  sim_start(&par, &p, nwords, words);
+  const int n = p.n;
+  particles_free(&p);
+  return n;
+}
+
+/* The threads of the parallel regions that follow (none without OpenMP). */
+static inline void sim_set_threads(int threads) {
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+
 #define SIM_WORDS(...) ((char *[]){__VA_ARGS__})
 #define SIM_NWORDS(...) ((int)(sizeof((char *[]){__VA_ARGS__}) / sizeof(char *)))
 #define SIM_START(par, p, ...) \
   sim_start(par, p, SIM_NWORDS(__VA_ARGS__), SIM_WORDS(__VA_ARGS__))
+#define SIM_COUNT(...) sim_count(SIM_NWORDS(__VA_ARGS__), SIM_WORDS(__VA_ARGS__))
 
 #endif

@@ -29,14 +29,6 @@
 enum { STEPS = 5 };
 static const double DT = 2e-6;
 
-static void set_threads(int threads) {
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-}
-
 static int same_array(const double *a, const double *b, int n) {
   return memcmp(a, b, (size_t)n * sizeof *a) == 0;
 }
@@ -111,7 +103,7 @@ static int corrector_of_final_rates(int threads) {
   for (int k = 1; k < p.n - first; k++)
     p.x[first + k] = k < count ? p.x[first] + k * 1e-4 * dx
                                : p.x[first + k] - (count - 1) * dx;
-  set_threads(threads);
+  sim_set_threads(threads);
   int ok = derivs(&par, prob, &p, FORCE_STORE_ALL) == 0;
   const int n = p.n;
   double *before = malloc(4 * (size_t)n * sizeof *before);
@@ -139,20 +131,11 @@ static int corrector_of_final_rates(int threads) {
   return ok;
 }
 
-static int setup_blocks(void) {
-  struct params par;
-  struct particles p;
-  SIM_START(&par, &p, CUT_SETUP);
-  const int nblocks = stencil_blocks(p.n);
-  particles_free(&p);
-  return nblocks;
-}
-
 int main(void) {
   struct check_tally t = {0, 0};
-  const int nblocks = setup_blocks();
+  const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
   for (int threads = 2; threads <= 3; threads++) {
-    set_threads(threads);
+    sim_set_threads(threads);
     const int firsts[] = {1, 5, nblocks / 3 + 1, nblocks - threads};
     char name[160];
     for (int k = 0; k < 4; k++) {

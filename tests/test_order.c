@@ -85,23 +85,6 @@ static int sort_finds_swap(int left) {
   return ok;
 }
 
-static int setup_particles(void) {
-  struct params par;
-  struct particles p;
-  SIM_START(&par, &p, ORDER_SETUP);
-  const int n = p.n;
-  particles_free(&p);
-  return n;
-}
-
-static void set_threads(int threads) {
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-}
-
 /* The crossings of a team of `threads`: inside the first chunk, at its
  * first chunk boundaries, and at the start of every other thread's share
  * and at its first chunk boundary. */
@@ -110,7 +93,7 @@ static void crossings_on(struct check_tally *t, int path, int threads,
   char name[160];
   int id = -1;
   char *const word = PATHS[path];
-  set_threads(threads);
+  sim_set_threads(threads);
   snprintf(name, sizeof name, "%s, %d thread(s): a step with no crossing "
            "keeps every particle's place", PATH_NAMES[path], threads);
   check_true(t, name, step_with_crossing(word, -1, &id));
@@ -137,7 +120,7 @@ static void crossings_on(struct check_tally *t, int path, int threads,
 
 int main(void) {
   struct check_tally t = {0, 0};
-  const int n = setup_particles();
+  const int n = SIM_COUNT(ORDER_SETUP);
   for (int path = 0; path < NPATHS; path++)
     for (int threads = 1; threads <= 3; threads++)
       crossings_on(&t, path, threads, n);
