@@ -138,9 +138,12 @@ void integrate_touch(const struct params *par, struct particles *p) {
   const int n = p->n;
   const int evolve_u = par->eos == EOS_ADIABATIC;
   const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
-  double *const partners[] = {p->a0,     p->dudt0, p->divv0, p->v_new,
-                              p->u_new,  p->alpha_new, p->dalpha0};
-  const int used[] = {1, 1, 1, 1, evolve_u, alpha_changes(par), evolve_alpha};
+  double *const partners[] = {p->a0,    p->dudt0,     p->divv0, p->v_new,
+                              p->u_new, p->alpha_new, p->dalpha0};
+  const int used[] = {1,        1,
+                      1,        1,
+                      evolve_u, alpha_changes(par),
+                      evolve_alpha};
   enum { NPARTNERS = sizeof partners / sizeof partners[0] };
 #pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
   {
