@@ -103,6 +103,15 @@ struct step_out {
   double *v, *u, *alpha;
 };
 
+/* What the leapfrog evolves beside x and v (the adiabatic EOS's u; the
+ * mm97 switch's alpha), and whether the end of the step changes alpha
+ * (either switch). */
+static int evolves_u(const struct params *par) {
+  return par->eos == EOS_ADIABATIC;
+}
+static int evolves_alpha(const struct params *par) {
+  return par->avswitch == AVSWITCH_MM97;
+}
 static int alpha_changes(const struct params *par) {
   return par->avswitch != AVSWITCH_NONE;
 }
@@ -110,14 +119,14 @@ static int alpha_changes(const struct params *par) {
 static struct step_out step_out_of(const struct params *par,
                                    const struct particles *p) {
   const struct step_out out = {
-      p->v_new, par->eos == EOS_ADIABATIC ? p->u_new : p->u,
+      p->v_new, evolves_u(par) ? p->u_new : p->u,
       alpha_changes(par) ? p->alpha_new : p->alpha};
   return out;
 }
 
 static void end_swap(const struct params *par, struct particles *p) {
   swap_arrays(&p->v, &p->v_new);
-  if (par->eos == EOS_ADIABATIC)
+  if (evolves_u(par))
     swap_arrays(&p->u, &p->u_new);
   if (alpha_changes(par))
     swap_arrays(&p->alpha, &p->alpha_new);
@@ -136,8 +145,8 @@ static void touch_range(double *array, int start, int end) {
 
 void integrate_touch(const struct params *par, struct particles *p) {
   const int n = p->n;
-  const int evolve_u = par->eos == EOS_ADIABATIC;
-  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  const int evolve_u = evolves_u(par);
+  const int evolve_alpha = evolves_alpha(par);
   double *const partners[] = {p->a0,    p->dudt0,     p->divv0, p->v_new,
                               p->u_new, p->alpha_new, p->dalpha0};
   const int used[] = {1,        1,
@@ -285,8 +294,8 @@ static void integrate_correct(const struct particles *p,
 static void finish_range(const struct params *par, struct particles *p,
                          struct step_out out, double dt, int start, int end,
                          double *dt_min, int *healthy) {
-  const int evolve_u = par->eos == EOS_ADIABATIC;
-  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  const int evolve_u = evolves_u(par);
+  const int evolve_alpha = evolves_alpha(par);
   if (par->avswitch == AVSWITCH_CD10) /* with the cs of the u of derivs */
     switch_cd10(par, p, out.alpha, dt, start, end);
   integrate_correct(p, out, dt, evolve_u, evolve_alpha, start, end);
@@ -393,17 +402,18 @@ static void finish_swept(void *ctx, int b) {
  * per step, against 7.1). The cut is p->shares, rebalanced after the
  * region from the time at which each thread ended its sweep, counted from
  * one clock reading before the region (shares.h; omp_get_wtime is one
- * clock for all threads in libgomp: CLOCK_MONOTONIC). Returns 1 if x came out of order (then only the predictor
- * is done: the caller sorts and goes on), else 0 with *checks filled. */
+ * clock for all threads in libgomp: CLOCK_MONOTONIC). Returns 1 if x came
+ * out of order (then only the predictor is done: the caller sorts and
+ * goes on), else 0 with *checks filled. */
 static int step_by_shares(const struct params *par, struct particles *p,
                           double dt, enum force_store store,
                           struct step_checks *checks) {
   const int n = p->n;
-  const int evolve_u = par->eos == EOS_ADIABATIC;
-  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  const int evolve_u = evolves_u(par);
+  const int evolve_alpha = evolves_alpha(par);
   const struct shares *const cut = &p->shares; /* not changed in the region */
   double dt_min = HUGE_VAL, busy[SHARES_MAX_THREADS];
-  int healthy = 1, team = 1, disorder = 0;
+  int healthy = 1, team = 1, disorder = 0, in_order = 1;
   const double begun = parallel_seconds();
 #pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
@@ -416,10 +426,13 @@ static int step_by_shares(const struct params *par, struct particles *p,
       disorder = 1;
     }
 #pragma omp barrier
-    if (thread == 0)
-      team = threads;
     /* disorder is only written before the barrier: all threads agree */
-    if (!(disorder || shares_out_of_order(p, cut, threads))) {
+    const int ordered = !(disorder || shares_out_of_order(p, cut, threads));
+    if (thread == 0) {
+      team = threads;
+      in_order = ordered;
+    }
+    if (ordered) {
       struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
       const struct derivs_after after = {finish_swept, &f};
       derivs_share(par, p, store, cut, &after); /* (5), and (6) as it goes */
@@ -436,14 +449,11 @@ static int step_by_shares(const struct params *par, struct particles *p,
       healthy = f.healthy;
     }
   }
-  if (disorder || shares_out_of_order(p, cut, team))
+  if (!in_order)
     return 1;
   end_swap(par, p);
   *checks = finish_checks(par, p, cut, team, dt_min, healthy);
-  if (p->shares.team == team && p->shares.nblocks == stencil_blocks(n))
-    shares_rebalance(&p->shares, busy);
-  else
-    shares_reset(&p->shares, n, team);
+  shares_update(&p->shares, n, team, busy);
   return 0;
 }
 
@@ -451,8 +461,8 @@ int integrate_step_checked(const struct params *par,
                            const struct problem *prob, struct particles *p,
                            double dt, enum force_store store,
                            struct step_checks *checks) {
-  const int evolve_u = par->eos == EOS_ADIABATIC;
-  const int evolve_alpha = par->avswitch == AVSWITCH_MM97;
+  const int evolve_u = evolves_u(par);
+  const int evolve_alpha = evolves_alpha(par);
   swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
   if (derivs_prepare_shares(par, prob, p, store)) {
     if (step_by_shares(par, p, dt, store, checks) == 0)

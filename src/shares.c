@@ -31,6 +31,13 @@ void shares_reset(struct shares *s, int n, int team) {
   s->team = team;
 }
 
+void shares_update(struct shares *s, int n, int team, const double *busy) {
+  if (fits(s, n, team))
+    shares_rebalance(s, busy);
+  else
+    shares_reset(s, n, team);
+}
+
 /* The boundary before thread t that would have given the threads equal
  * times at their speeds (blocks per second), out of nblocks. */
 static int balanced_cut(const struct shares *s, const double *speed,

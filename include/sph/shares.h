@@ -36,4 +36,8 @@ void shares_reset(struct shares *s, int n, int team);
  * (fewer blocks than threads). */
 void shares_rebalance(struct shares *s, const double *busy);
 
+/* After a step of team threads over n particles by the cut s:
+ * shares_rebalance if s was the cut used, else shares_reset. */
+void shares_update(struct shares *s, int n, int team, const double *busy);
+
 #endif
