@@ -30,6 +30,7 @@ enum { DENSITY_KMAX = 4, DENSITY_GAPS = STENCIL_BLOCK + DENSITY_KMAX };
 struct density_block {
   int start, end;
   int width;                    /* the stencil half-width in use */
+  int most;                     /* the widest it may use (DENSITY_ANY_WIDTH) */
   int glo, ghi;                 /* ghost window of the last edge particle */
   double hinv[STENCIL_BLOCK];   /* 1 / h for the trial h of each particle */
   double room[STENCIL_BLOCK];   /* stencil_room for width */
@@ -238,13 +239,31 @@ static void density_set_width(const struct particles *p,
   stencil_room(p->x, p->n, blk->start, blk->end, w, blk->room);
 }
 
-/* Widens the block's stencil if it does not cover its trial h (hinv). */
-static void density_cover(const struct particles *p, struct density_block *blk) {
+/* The smallest width that covers the block for the h of hinv, searched
+ * from guess; more than blk->most if it is wider than that (then x is
+ * read only within blk->most + 1 particles of the block). Any width: with
+ * a negative h, every particle (stencil_half_width). */
+static int density_width_for(const struct particles *p,
+                             const struct density_block *blk,
+                             const double *hinv, int guess) {
+  if (blk->most >= p->n - 1) /* no bound in [0, n) */
+    return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv,
+                              p->support, guess);
+  return stencil_half_width_within(p->x, p->n, blk->start, blk->end, hinv,
+                                   p->support, guess, blk->most);
+}
+
+/* Widens the block's stencil if it does not cover its trial h (hinv).
+ * Returns 0, or -1 if that takes more than blk->most. */
+static int density_cover(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
-  if (!stencil_room_covers(blk->room, blk->hinv, len, p->support))
-    density_set_width(p, blk,
-                      stencil_half_width(p->x, p->n, blk->start, blk->end,
-                                         blk->hinv, p->support, blk->width));
+  if (stencil_room_covers(blk->room, blk->hinv, len, p->support))
+    return 0;
+  const int width = density_width_for(p, blk, blk->hinv, blk->width);
+  if (width > blk->most)
+    return -1;
+  density_set_width(p, blk, width);
+  return 0;
 }
 
 /* The smallest width that covers the block for the 1/h kept (the pair
@@ -256,15 +275,13 @@ static int density_kept_width(const struct particles *p,
                               const double *hinv_kept) {
   const int len = blk->end - blk->start;
   if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
-    return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv_kept,
-                              p->support, blk->width);
+    return density_width_for(p, blk, hinv_kept, blk->width);
   if (blk->width == 0)
     return 0;
   stencil_room(p->x, p->n, blk->start, blk->end, blk->width - 1, blk->room);
   if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
     return blk->width;
-  return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv_kept,
-                            p->support, blk->width - 1);
+  return density_width_for(p, blk, hinv_kept, blk->width - 1);
 }
 
 /* out[k] = 1 / (hfac m[k]), the factor of (7), for a block's masses: one
@@ -288,6 +305,14 @@ static void inverse_hfac_masses(double hfac, const double *restrict m,
     out[k] = 1.0 / (hfac * m[k]);
 }
 
+/* What a block's density starts from and how far it may look: the first
+ * guess of (7) is rho_first (of the block's particles), and no stencil is
+ * wider than most_width (density.h). */
+struct density_start {
+  const double *rho_first;
+  int most_width;
+};
+
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
  * or once with the h it has. rho_a depends only on h_a (eq. 1 is a
  * gather), so doing the iterations block by block gives the same numbers
@@ -295,19 +320,25 @@ static void inverse_hfac_masses(double hfac, const double *restrict m,
  * (7) is taken as 1/h = rho / (hfac m), with 1 / (hfac m) computed once,
  * and (1) as (sigma / h) sum_b m_b f(q): no division in the iterations.
  * The h kept is 1 over the last trial's 1/h, and p->hinv is 1/h of that h
- * (as everywhere, and as a restart recomputes it). */
-static void density_block_compute(const struct params *par, double hfac,
-                                  struct particles *p, int b, int iterations,
-                                  int update_h, density_finish_fn finish) {
+ * (as everywhere, and as a restart recomputes it). Returns 0, or -1 if
+ * the block needs a stencil wider than from.most_width. */
+static int density_block_compute(const struct params *par, double hfac,
+                                 struct particles *p, int b, int iterations,
+                                 int update_h, struct density_start from,
+                                 density_finish_fn finish) {
   struct density_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = stencil_block_stop(p->n, b);
   blk.glo = blk.ghi = p->n;
   blk.gap_width = 0;
-  density_set_width(p, &blk, p->gather_width[b]);
+  blk.most = from.most_width;
+  density_set_width(p, &blk, p->gather_width[b] < blk.most
+                                 ? p->gather_width[b]
+                                 : blk.most);
   const int len = blk.end - blk.start;
   const double norm = kernel_info(p->kernel)->norm;
   const double *restrict m = p->m + blk.start;
+  const double *rho_first = from.rho_first + blk.start; /* may be rho */
   /* not restrict: density_of and finish reach the same arrays through p
    * and &blk */
   double *h = p->h + blk.start, *rho = p->rho + blk.start;
@@ -317,7 +348,7 @@ static void density_block_compute(const struct params *par, double hfac,
     inverse_hfac_masses(hfac, m, len, inv_hfac_m);
 #pragma omp simd
     for (int k = 0; k < len; k++)
-      hinv[k] = rho[k] * inv_hfac_m[k];
+      hinv[k] = rho_first[k] * inv_hfac_m[k];
   } else {
 #pragma omp simd
     for (int k = 0; k < len; k++)
@@ -336,7 +367,8 @@ static void density_block_compute(const struct params *par, double hfac,
       blk.h_kept = h;
       blk.hinv_kept = hinv_out;
     }
-    density_cover(p, &blk);
+    if (density_cover(p, &blk) != 0)
+      return -1; /* before the last density_of: nothing written yet */
     density_of(p, &blk);
   }
 #pragma omp simd
@@ -352,9 +384,13 @@ static void density_block_compute(const struct params *par, double hfac,
     for (int k = 0; k < len; k++)
       hinv_out[k] = hinv[k];
   }
-  p->gather_width[b] = density_kept_width(p, &blk, hinv_out);
+  const int kept_width = density_kept_width(p, &blk, hinv_out);
+  if (kept_width > blk.most)
+    return -1;
+  p->gather_width[b] = kept_width;
   if (finish)
     finish(par, p, blk.start, blk.end);
+  return 0;
 }
 
 void density_pair_widths(struct particles *p) {
@@ -365,9 +401,11 @@ static void density_blocks(const struct params *par, double hfac,
                            struct particles *p, int iterations, int update_h,
                            density_finish_fn finish) {
   const int nblocks = stencil_blocks(p->n);
+  const struct density_start from = {p->rho, DENSITY_ANY_WIDTH};
 #pragma omp parallel for schedule(static) if (p->n >= PARALLEL_MIN_PARTICLES)
-  for (int b = 0; b < nblocks; b++)
-    density_block_compute(par, hfac, p, b, iterations, update_h, finish);
+  for (int b = 0; b < nblocks; b++) /* any width: never fails */
+    (void)density_block_compute(par, hfac, p, b, iterations, update_h, from,
+                                finish);
   density_pair_widths(p);
 }
 
@@ -525,11 +563,13 @@ static struct density_pass blockwise_pass(const struct params *par) {
   return par->varh ? varh : fixed;
 }
 
-void density_block(const struct params *par, struct particles *p, int b,
-                   density_finish_fn finish) {
+int density_block(const struct params *par, struct particles *p, int b,
+                  const double *rho_first, int most_width,
+                  density_finish_fn finish) {
   const struct density_pass pass = blockwise_pass(par);
-  density_block_compute(par, pass.hfac, p, b, pass.iterations, pass.update_h,
-                        finish);
+  const struct density_start from = {rho_first, most_width};
+  return density_block_compute(par, pass.hfac, p, b, pass.iterations,
+                               pass.update_h, from, finish);
 }
 
 int density_compute(const struct params *par, int periodic,

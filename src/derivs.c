@@ -38,16 +38,35 @@ static void pair_loop_block(const struct params *par, struct particles *p,
 /* Block b's pair loop in the sweep, with its pair width from its
  * neighbours' gather widths; none if that is wider than a block (it would
  * reach blocks whose density may not be done: derivs_share_end does it
- * again). Then after, if any. */
+ * again). Then the sweep's after, if any. */
 static void sweep_force(const struct params *par, struct particles *p, int b,
                         enum force_store store,
-                        const struct derivs_after *after) {
+                        const struct derivs_sweep *sweep) {
   p->pair_width[b] =
       stencil_pair_width_near(p->gather_width, stencil_blocks(p->n), b);
   if (p->pair_width[b] <= STENCIL_BLOCK)
     pair_loop_block(par, p, b, store);
-  if (after)
-    after->fn(after->ctx, b);
+  if (sweep && sweep->after)
+    sweep->after(sweep->after_ctx, b);
+}
+
+/* The density of block b in a sweep (NULL: from p->rho, any width). */
+static int sweep_density(const struct params *par, struct particles *p,
+                         int b, const struct derivs_sweep *sweep) {
+  if (!sweep)
+    return density_block(par, p, b, p->rho, DENSITY_ANY_WIDTH, after_density);
+  return density_block(par, p, b, sweep->rho_first, sweep->most_width,
+                       after_density);
+}
+
+/* The sweep's call before the density of a block that reads block c, if
+ * c is none of the share's [first, stop) two first and two last blocks:
+ * nonzero to abandon the sweep. */
+static int sweep_ahead(const struct derivs_sweep *sweep, int c, int first,
+                       int stop) {
+  if (!sweep || !sweep->ahead || c < first + 2 || c >= stop - 2)
+    return 0;
+  return sweep->ahead(sweep->ahead_ctx, c);
 }
 
 /* Density and the pair loop in one sweep over the blocks (when density is
@@ -63,27 +82,35 @@ static void sweep_force(const struct params *par, struct particles *p, int b,
  * again with the widths of all blocks (rare: h changing by a factor of
  * about 100): derivs_share_end, after a barrier. Each block's pair loop
  * is followed by the switch's rates of its particles (they need its div
- * v) and by after, which the end of the step uses to run on each end
- * block as soon as its last stencil block's pair loop is done. */
-void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store, const struct shares *s,
-                  const struct derivs_after *after) {
+ * v) and by the sweep's after, which the end of the step uses to run on
+ * each end block as soon as its last stencil block's pair loop is done;
+ * the density of each block but the share's first two by the sweep's
+ * ahead for the block after it (the predictor, one block ahead). */
+int derivs_share(const struct params *par, struct particles *p,
+                 enum force_store store, const struct shares *s,
+                 const struct derivs_sweep *sweep) {
   int start, end;
   shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
   const int first = start / STENCIL_BLOCK; /* [first, stop): none if empty */
   const int stop = end > start ? stencil_blocks(end) : first;
+  int abandoned = 0;
   if (stop > first)
-    density_block(par, p, first, after_density);
+    abandoned |= sweep_density(par, p, first, sweep) != 0;
   if (stop - 1 > first)
-    density_block(par, p, stop - 1, after_density);
+    abandoned |= sweep_density(par, p, stop - 1, sweep) != 0;
 #pragma omp barrier
+  if (abandoned)
+    return 1;
   int next = first; /* the next block of the pair loop */
   for (int b = first + 1; b < stop - 1; b++) {
-    density_block(par, p, b, after_density);
-    sweep_force(par, p, next++, store, after); /* block b - 1 */
+    if (sweep_ahead(sweep, b + 1, first, stop) != 0 ||
+        sweep_density(par, p, b, sweep) != 0)
+      return 1;
+    sweep_force(par, p, next++, store, sweep); /* block b - 1 */
   }
   while (next < stop)
-    sweep_force(par, p, next++, store, after);
+    sweep_force(par, p, next++, store, sweep);
+  return 0;
 }
 
 int derivs_share_end(const struct params *par, struct particles *p,
@@ -124,7 +151,7 @@ int derivs(const struct params *par, const struct problem *prob,
   if (density_blockwise(par, prob->periodic) && p->nghost == 0) {
 #pragma omp parallel if (p->n >= PARALLEL_MIN_PARTICLES)
     { /* (1), (7), then (2), (8)-(10) */
-      derivs_share(par, p, store, NULL, NULL);
+      (void)derivs_share(par, p, store, NULL, NULL); /* cannot abandon */
       derivs_share_end(par, p, store);
     }
     force_record_store(par, p, store);

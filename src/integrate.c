@@ -147,12 +147,12 @@ void integrate_touch(const struct params *par, struct particles *p) {
   const int n = p->n;
   const int evolve_u = evolves_u(par);
   const int evolve_alpha = evolves_alpha(par);
-  double *const partners[] = {p->a0,    p->dudt0,     p->divv0, p->v_new,
-                              p->u_new, p->alpha_new, p->dalpha0};
+  double *const partners[] = {p->a0,    p->dudt0,     p->divv0,   p->v_new,
+                              p->u_new, p->alpha_new, p->dalpha0, p->rho_last};
   const int used[] = {1,        1,
                       1,        1,
                       evolve_u, alpha_changes(par),
-                      evolve_alpha};
+                      evolve_alpha, 1};
   enum { NPARTNERS = sizeof partners / sizeof partners[0] };
 #pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
   {
@@ -391,29 +391,102 @@ static void finish_swept(void *ctx, int b) {
   }
 }
 
-/* The whole step in one parallel region, when derivs_prepare_shares: each
- * thread predicts its share, and after a barrier every thread checks the
- * order of x of all shares (the same answer on all). In order, each goes
- * on with its share of derivs and of the end of the step. A step's
- * threads so meet five times (the start, the barrier after the predictor,
- * two in derivs, the end) instead of seven (three regions and a barrier),
- * and under OMP_WAIT_POLICY=passive each meeting can cost a sleep and a
- * wake-up (perf stat, 10^5 particles on 2 threads: 5.0 context switches
- * per step, against 7.1). The cut is p->shares, rebalanced after the
- * region from the time at which each thread ended its sweep, counted from
- * one clock reading before the region (shares.h; omp_get_wtime is one
- * clock for all threads in libgomp: CLOCK_MONOTONIC). Returns 1 if x came
- * out of order (then only the predictor is done: the caller sorts and
- * goes on), else 0 with *checks filled. */
+/* The predictor of a thread's share of blocks [first, stop) as its sweep
+ * needs it: the first two and last two blocks before the sweep (other
+ * shares' density reads them), then each other block just before the
+ * density of the block before it (derivs_sweep's ahead), so that the
+ * sweep reads x, v and u from cache. The order of x is checked as each
+ * block is moved: within it, and with the block before it (and the one
+ * after it, if already moved). Blocks [first, next) and [last, stop) are
+ * done. */
+struct predict_ahead {
+  struct particles *p;
+  double dt;
+  int evolve_u, evolve_alpha;
+  int first, stop, next, last;
+  int disorder;   /* the thread's blocks are out of order */
+  int *abandoned; /* the team's: some thread abandoned its sweep */
+};
+
+static int block_start(const struct particles *p, int b) {
+  return b * STENCIL_BLOCK < p->n ? b * STENCIL_BLOCK : p->n;
+}
+
+/* Blocks [from, to) of the share, with the order checked within them and
+ * with the blocks beside them that are done. */
+static void predict_blocks(struct predict_ahead *a, int from, int to) {
+  struct particles *const p = a->p;
+  const int start = block_start(p, from), end = block_start(p, to);
+  if (end <= start)
+    return;
+  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
+  const int done_before = from > a->first && from <= a->next;
+  const int done_after = to < a->stop && to >= a->last;
+  a->disorder |= particles_out_of_order(p, done_before ? start - 1 : start,
+                                        done_after ? end + 1 : end);
+}
+
+/* The first two and the last two blocks of the share. */
+static void predict_edges(struct predict_ahead *a) {
+  const int head = a->first + 2 < a->stop ? a->first + 2 : a->stop;
+  const int tail = a->stop - 2 > head ? a->stop - 2 : head;
+  predict_blocks(a, a->first, head);
+  a->next = head;
+  predict_blocks(a, tail, a->stop);
+  a->last = tail;
+}
+
+/* Blocks up to c (derivs_sweep's ahead): nonzero if x is out of order in
+ * them, or another thread has abandoned its sweep. */
+static int predict_up_to(void *ctx, int c) {
+  struct predict_ahead *a = ctx;
+  while (a->next <= c && a->next < a->last) {
+    predict_blocks(a, a->next, a->next + 1);
+    a->next++;
+  }
+  int abandoned;
+#pragma omp atomic read
+  abandoned = *a->abandoned;
+  return a->disorder || abandoned;
+}
+
+/* The rest of the share, when the sweep is abandoned. */
+static void predict_rest(struct predict_ahead *a) {
+  predict_blocks(a, a->next, a->last);
+  a->next = a->last;
+}
+
+/* The whole step in one parallel region, when derivs_prepare_shares. Each
+ * thread predicts the first two and last two blocks of its share, and
+ * after a barrier every thread checks the order of x across all shares
+ * (the same answer on all). In order, each goes on with its share of
+ * derivs, predicting each other block just before the sweep reads it,
+ * and with the end of the step as each block's pair loop is done. A
+ * step's threads so meet four times (the start, the barrier after the
+ * predictor's edges, one in derivs, the end) instead of seven (three
+ * regions and a barrier), and under OMP_WAIT_POLICY=passive each meeting
+ * can cost a sleep and a wake-up (perf stat, 10^5 particles on 2 threads,
+ * with five meetings: 5.0 context switches per step, against 7.1). The
+ * density writes p->rho while the last step's rho, its first guess of
+ * (7), is kept in p->rho_last; no stencil is wider than STENCIL_BLOCK - 1
+ * (then a block's density and pair loop read only the blocks beside it,
+ * and no second pass of the pair loop is needed: derivs_share_end). If x
+ * comes out of order, or a stencil must be wider, the sweep is abandoned
+ * (by every thread once one does): the rest is predicted, p->rho is the
+ * last step's again, and 1 is returned (the caller sorts and does derivs
+ * again: the same numbers as if the sweep had not begun). Else 0, with
+ * *checks filled. The cut is p->shares, rebalanced after the region from
+ * the time at which each thread ended its sweep, counted from one clock
+ * reading before the region (shares.h; omp_get_wtime is one clock for all
+ * threads in libgomp: CLOCK_MONOTONIC). */
 static int step_by_shares(const struct params *par, struct particles *p,
                           double dt, enum force_store store,
                           struct step_checks *checks) {
   const int n = p->n;
-  const int evolve_u = evolves_u(par);
-  const int evolve_alpha = evolves_alpha(par);
   const struct shares *const cut = &p->shares; /* not changed in the region */
   double dt_min = HUGE_VAL, busy[SHARES_MAX_THREADS];
-  int healthy = 1, team = 1, disorder = 0, in_order = 1;
+  int healthy = 1, team = 1, disorder = 0, in_order = 1, abandoned = 0;
+  swap_arrays(&p->rho, &p->rho_last);
   const double begun = parallel_seconds();
 #pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
     if (n >= PARALLEL_MIN_PARTICLES)
@@ -421,7 +494,13 @@ static int step_by_shares(const struct params *par, struct particles *p,
     const int thread = parallel_thread(), threads = parallel_threads();
     int start, end;
     shares_of(cut, n, thread, threads, &start, &end);
-    if (predict_share(p, dt, evolve_u, evolve_alpha, start, end)) {
+    const int first = start / STENCIL_BLOCK;
+    const int stop = end > start ? stencil_blocks(end) : first;
+    struct predict_ahead ahead = {p,     dt,    evolves_u(par),
+                                  evolves_alpha(par), first, stop,
+                                  first, stop,  0,     &abandoned};
+    predict_edges(&ahead);
+    if (ahead.disorder) {
 #pragma omp atomic write
       disorder = 1;
     }
@@ -434,23 +513,27 @@ static int step_by_shares(const struct params *par, struct particles *p,
     }
     if (ordered) {
       struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
-      const struct derivs_after after = {finish_swept, &f};
-      derivs_share(par, p, store, cut, &after); /* (5), and (6) as it goes */
-      if (thread < SHARES_MAX_THREADS)
-        busy[thread] = parallel_seconds() - begun;
-      if (derivs_share_end(par, p, store)) { /* new a: (6) again */
-        f.done = start;
-        f.dt_min = HUGE_VAL;
-        f.healthy = 1;
+      const struct derivs_sweep sweep = {p->rho_last,   STENCIL_BLOCK - 1,
+                                         predict_up_to, &ahead,
+                                         finish_swept,  &f};
+      if (derivs_share(par, p, store, cut, &sweep) != 0) { /* (5), (6) */
+#pragma omp atomic write
+        abandoned = 1;
+      } else {
+        if (thread < SHARES_MAX_THREADS)
+          busy[thread] = parallel_seconds() - begun;
+        if (f.done < end)
+          finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
       }
-      if (f.done < end)
-        finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
       dt_min = f.dt_min;
       healthy = f.healthy;
     }
+    predict_rest(&ahead); /* none left unless abandoned or out of order */
   }
-  if (!in_order)
+  if (!in_order || abandoned) {
+    swap_arrays(&p->rho, &p->rho_last);
     return 1;
+  }
   end_swap(par, p);
   *checks = finish_checks(par, p, cut, team, dt_min, healthy);
   shares_update(&p->shares, n, team, busy);

@@ -26,6 +26,11 @@ static const size_t DOUBLE_FIELDS[] = {
     offsetof(struct particles, v_new),    offsetof(struct particles, u_new),
     offsetof(struct particles, alpha_new),
 };
+/* Per-particle arrays live only within a step (particles.h): allocated
+ * like the others, but neither sorted nor copied. */
+static const size_t SCRATCH_FIELDS[] = {
+    offsetof(struct particles, rho_last),
+};
 static const size_t INT_FIELDS[] = {
     offsetof(struct particles, type),
     offsetof(struct particles, id),
@@ -33,11 +38,15 @@ static const size_t INT_FIELDS[] = {
 };
 enum {
   NDOUBLE = sizeof DOUBLE_FIELDS / sizeof DOUBLE_FIELDS[0],
+  NSCRATCH = sizeof SCRATCH_FIELDS / sizeof SCRATCH_FIELDS[0],
   NINT = sizeof INT_FIELDS / sizeof INT_FIELDS[0]
 };
 
 static double **double_field(struct particles *p, int k) {
   return (double **)((char *)p + DOUBLE_FIELDS[k]);
+}
+static double **scratch_field(struct particles *p, int k) {
+  return (double **)((char *)p + SCRATCH_FIELDS[k]);
 }
 static int **int_field(struct particles *p, int k) {
   return (int **)((char *)p + INT_FIELDS[k]);
@@ -50,6 +59,8 @@ int particles_alloc(struct particles *p, int capacity) {
   int ok = 1;
   for (int k = 0; k < NDOUBLE; k++)
     ok &= (*double_field(p, k) = memory_zeroed(size, sizeof(double))) != NULL;
+  for (int k = 0; k < NSCRATCH; k++)
+    ok &= (*scratch_field(p, k) = memory_zeroed(size, sizeof(double))) != NULL;
   for (int k = 0; k < NINT; k++)
     ok &= (*int_field(p, k) = memory_zeroed(size, sizeof(int))) != NULL;
   const size_t nblocks = (size_t)stencil_blocks(capacity) + 1; /* never 0 */
@@ -72,6 +83,10 @@ void particles_free(struct particles *p) {
   for (int k = 0; k < NDOUBLE; k++) {
     memory_release(*double_field(p, k), size, sizeof(double));
     *double_field(p, k) = NULL;
+  }
+  for (int k = 0; k < NSCRATCH; k++) {
+    memory_release(*scratch_field(p, k), size, sizeof(double));
+    *scratch_field(p, k) = NULL;
   }
   for (int k = 0; k < NINT; k++) {
     memory_release(*int_field(p, k), size, sizeof(int));

@@ -42,9 +42,11 @@ static int covers(const double *x, int n, int start, int end,
 
 /* Covering is monotone in K (x is sorted): an exponential search from the
  * guess brackets the smallest covering K, a bisection finds it. */
-int stencil_half_width(const double *x, int n, int start, int end,
-                       const double *hinv, double support, int guess) {
-  int good = max_int(guess, 0), bad = -1; /* covers(good), !covers(bad) */
+int stencil_half_width_within(const double *x, int n, int start, int end,
+                              const double *hinv, double support, int guess,
+                              int most) {
+  int good = min_int(max_int(guess, 0), most), bad = -1;
+  /* covers(good), !covers(bad) */
   if (covers(x, n, start, end, hinv, support, good)) {
     for (int step = 1; good - step >= 0; step *= 2) {
       if (!covers(x, n, start, end, hinv, support, good - step)) {
@@ -55,11 +57,10 @@ int stencil_half_width(const double *x, int n, int start, int end,
     }
   } else {
     bad = good;
-    const int widest = max_int(n - 1, 0); /* every particle in the stencil */
-    if (bad >= widest || !covers(x, n, start, end, hinv, support, widest))
-      return max_int(bad, widest); /* nothing covers: a negative h */
-    for (int step = 1;; step *= 2) { /* ends: widest covers */
-      good = min_int(bad + step, widest);
+    if (bad >= most || !covers(x, n, start, end, hinv, support, most))
+      return most + 1;
+    for (int step = 1;; step *= 2) { /* ends: most covers */
+      good = min_int(bad + step, most);
       if (covers(x, n, start, end, hinv, support, good))
         break;
       bad = good;
@@ -73,6 +74,14 @@ int stencil_half_width(const double *x, int n, int start, int end,
       bad = mid;
   }
   return good;
+}
+
+int stencil_half_width(const double *x, int n, int start, int end,
+                       const double *hinv, double support, int guess) {
+  const int widest = max_int(n - 1, 0); /* every particle in the stencil */
+  const int K = stencil_half_width_within(x, n, start, end, hinv, support,
+                                          guess, widest);
+  return K > widest ? max_int(guess, widest) : K; /* none: a negative h */
 }
 
 /* A pair (i, j) interacts through h_i (then |i - j| <= gather_width of i's

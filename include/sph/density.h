@@ -6,6 +6,8 @@
 #include "sph/params.h"
 #include "sph/particles.h"
 
+#include <limits.h>
+
 /* rho_a = sum_b m_b W(|x_a - x_b|, h_a)   (1), for the real particles,
  * over real and ghost neighbours. */
 void density_sum(struct particles *p);
@@ -29,11 +31,19 @@ int density_compute(const struct params *par, int periodic,
 
 /* 1 if density_compute is one pass of independent blocks (no grad-h, no
  * periodic ghosts): then density_block(b) for every block b of
- * STENCIL_BLOCK particles, in any order, then density_pair_widths, is
- * the same. */
+ * STENCIL_BLOCK particles, in any order, with rho_first = p->rho and
+ * most_width = DENSITY_ANY_WIDTH, then density_pair_widths, is the same.
+ * density_block takes the first guess of (7) from rho_first[i] (p->rho,
+ * or the last step's rho kept elsewhere while p->rho is written anew) and
+ * uses no stencil wider than most_width: it then reads x only within
+ * most_width + 1 particles of the block. Returns 0, or -1 if the block
+ * needs a wider stencil (its h, rho, hinv are then not all made, and
+ * finish is not called). */
 int density_blockwise(const struct params *par, int periodic);
-void density_block(const struct params *par, struct particles *p, int b,
-                   density_finish_fn finish);
+enum { DENSITY_ANY_WIDTH = INT_MAX };
+int density_block(const struct params *par, struct particles *p, int b,
+                  const double *rho_first, int most_width,
+                  density_finish_fn finish);
 /* p->pair_width of every block, from the gather widths of all. */
 void density_pair_widths(struct particles *p);
 

@@ -17,14 +17,26 @@
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store);
 
-/* What derivs_share calls once the pair loop of block b is done (with
- * the switch's rates of its particles), for each block of the thread's
- * share in increasing order: fn(ctx, b). Also for a block whose pair loop
- * the sweep left out (too wide): derivs_share_end then does every pair
- * loop again and returns 1. */
-struct derivs_after {
-  void (*fn)(void *ctx, int b);
-  void *ctx;
+/* How a thread's sweep of derivs_share goes (NULL: the first guess of (7)
+ * from p->rho, any width, no calls):
+ * - density_block of every block with rho_first and most_width;
+ * - ahead(ahead_ctx, c), if not NULL, before the density of a block that reads
+ *   block c, for every block c of the share but its first two and last
+ *   two, in increasing order (x there must then be made final; in the
+ *   others it must be before derivs_share is called, in every share);
+ *   nonzero abandons the sweep;
+ * - after(after_ctx, b), if not NULL, once the pair loop of block b is done
+ *   (with the switch's rates of its particles), for each block of the
+ *   share in increasing order. Also for a block whose pair loop the sweep
+ *   left out (too wide): derivs_share_end then does every pair loop again
+ *   and returns 1. */
+struct derivs_sweep {
+  const double *rho_first;
+  int most_width;
+  int (*ahead)(void *ctx, int c);
+  void *ahead_ctx;
+  void (*after)(void *ctx, int b);
+  void *after_ctx;
 };
 
 /* derivs by the threads of a parallel region that the caller opens, for
@@ -35,18 +47,20 @@ struct derivs_after {
  * the thread's share of the particles (shares_of with s, which the
  * region must not change), with barriers inside where they need other
  * shares' results: the density of the share's first and last blocks,
- * then the sweep (derivs_share, which calls after, if not NULL, as each
- * block's pair loop is done); a barrier, and the pair loop of every block
- * again if a gather width exceeds a block (derivs_share_end: then it
- * returns 1, and what after did with the first results is to be done
- * again). On return the thread's own particles are done, the others'
- * only after a barrier. Else 0: call derivs. */
+ * then the sweep (derivs_share, as sweep says); a barrier, and the pair
+ * loop of every block again if a gather width exceeds a block
+ * (derivs_share_end: then it returns 1, and what after did with the first
+ * results is to be done again). On return the thread's own particles are
+ * done, the others' only after a barrier. derivs_share returns 0, or 1 if
+ * the sweep was abandoned (by ahead, or by a block that needs a stencil
+ * wider than most_width): then not every block of the share is done, nor
+ * is derivs_share_end to be called. Else 0: call derivs. */
 int derivs_prepare_shares(const struct params *par,
                           const struct problem *prob, struct particles *p,
                           enum force_store store);
-void derivs_share(const struct params *par, struct particles *p,
-                  enum force_store store, const struct shares *s,
-                  const struct derivs_after *after);
+int derivs_share(const struct params *par, struct particles *p,
+                 enum force_store store, const struct shares *s,
+                 const struct derivs_sweep *sweep);
 int derivs_share_end(const struct params *par, struct particles *p,
                      enum force_store store);
 
