@@ -97,8 +97,8 @@ static void swap_arrays(double **a, double **b) {
 /* Where the end of the step writes v, u and alpha: beside the predicted
  * ones, which the pair loop of a neighbouring block may still read (the
  * end of the step runs inside the sweep), and which stay whole for the
- * pair loop done again when a gather width exceeds a block. end_swap then
- * trades them. u and alpha only where they change. */
+ * step done again when the sweep is abandoned. end_swap then trades
+ * them. u and alpha only where they change. */
 struct step_out {
   double *v, *u, *alpha;
 };
@@ -365,7 +365,7 @@ static struct step_checks integrate_finish(const struct params *par,
 }
 
 /* The end of the step of a thread's share [start, end) as its sweep goes
- * (derivs_after): each end block, or the part of it in the share, once
+ * (derivs_sweep's after): each end block, or the part of it in the share, once
  * the pair loop of its last stencil block is done, so that the corrector
  * reads a, v, u and rho from cache. */
 struct finish_as_swept {

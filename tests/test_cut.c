@@ -7,9 +7,11 @@
  * cut's first boundary (found only by the check across shares, which
  * then sends the step to the sort). The end of the step runs inside the
  * sweep: v and u after a step must be the corrector (6) of the final
- * accelerations, also when a gather width exceeds a block and the pair
- * loop is done again after the sweep (a cluster of particles packed
- * beside normal ones, whose supports then cover the whole cluster). */
+ * accelerations, also when a gather width exceeds a block (a cluster of
+ * particles packed beside normal ones, whose supports then cover the
+ * whole cluster): the region abandons such a step, as it does one whose
+ * x comes out of order inside a share, and the step done again must be,
+ * bit for bit, derivs of the predicted state. */
 #include "sph/integrate.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
@@ -91,6 +93,16 @@ static int same_as_even(int threads, int first_share, int cross, int steps) {
   return ok;
 }
 
+/* 300 particles from block 20 on packed into a gap of 1e-4 of their
+ * spacing (the particles after them moved up to close the gap). */
+static void pack_cluster(struct particles *p) {
+  const int first = 20 * STENCIL_BLOCK, count = 300;
+  const double dx = p->x[first + 1] - p->x[first];
+  for (int k = 1; k < p->n - first; k++)
+    p->x[first + k] = k < count ? p->x[first] + k * 1e-4 * dx
+                                : p->x[first + k] - (count - 1) * dx;
+}
+
 /* One step after 300 particles from block 20 on are packed into a gap of
  * 1e-4 of their spacing: v and u are (6) of the step's final a and du/dt,
  * bit for bit, and the gather widths did exceed a block. */
@@ -98,11 +110,7 @@ static int corrector_of_final_rates(int threads) {
   struct params par;
   struct particles p;
   const struct problem *prob = SIM_START(&par, &p, CUT_SETUP);
-  const int first = 20 * STENCIL_BLOCK, count = 300;
-  const double dx = p.x[first + 1] - p.x[first];
-  for (int k = 1; k < p.n - first; k++)
-    p.x[first + k] = k < count ? p.x[first] + k * 1e-4 * dx
-                               : p.x[first + k] - (count - 1) * dx;
+  pack_cluster(&p);
   sim_set_threads(threads);
   int ok = derivs(&par, prob, &p, FORCE_STORE_ALL) == 0;
   const int n = p.n;
@@ -131,6 +139,75 @@ static int corrector_of_final_rates(int threads) {
   return ok;
 }
 
+/* The set-ups of the steps that the one region abandons (integrate.c),
+ * on q, set up afresh: 300 particles from block 20 on packed as above
+ * (a stencil wider than a block, with fixed h), or, with variable h, the
+ * last particle of block 10 (inside a thread's share, so that the sweep
+ * has begun) sent 1.5 gaps to the right in one step of dt (x out of
+ * order). */
+enum abandon_cause { TOO_WIDE, OUT_OF_ORDER };
+
+static const struct problem *abandoned_setup(struct params *par,
+                                             struct particles *q,
+                                             enum abandon_cause cause,
+                                             double dt) {
+  /* fixed h keeps the packed particles' stencils wide; with varh, the
+   * first guess of (7) is the last step's rho */
+  const struct problem *prob =
+      SIM_START(par, q, CUT_SETUP, cause == TOO_WIDE ? "varh=0" : "varh=1");
+  if (cause == TOO_WIDE) {
+    pack_cluster(q);
+    if (derivs(par, prob, q, FORCE_STORE_ALL) != 0)
+      return NULL;
+  } else {
+    const int i = 10 * STENCIL_BLOCK + STENCIL_BLOCK - 1;
+    q->v[i] = 1.5 * (q->x[i + 1] - q->x[i]) / dt;
+  }
+  return prob;
+}
+
+/* The predictor (3), (4) of every particle, for u and alpha too (the
+ * set-up is adiabatic, with mm97), as integrate.c writes it. */
+static void predict_all(struct particles *q, double dt) {
+  for (int i = 0; i < q->n; i++) {
+    q->x[i] += dt * q->v[i] + 0.5 * dt * dt * q->a[i];
+    q->v[i] += dt * q->a[i];
+    q->u[i] += dt * q->dudt[i];
+    q->alpha[i] += dt * q->dalpha[i];
+  }
+}
+
+/* A step that the one region abandons is, bit for bit, derivs of the
+ * predicted state (sorted): x, h, rho (whose first guess in (7) is the
+ * last step's rho: rho_last), a and du/dt; and the sweep was abandoned
+ * for the cause meant (the gather widths over a block, or a particle
+ * sorted one place on). */
+static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
+  const double dt = cause == TOO_WIDE ? 1e-12 : DT;
+  struct params par;
+  struct particles p, q;
+  sim_set_threads(threads);
+  const struct problem *prob = abandoned_setup(&par, &p, cause, dt);
+  int ok = prob != NULL && abandoned_setup(&par, &q, cause, dt) != NULL;
+  const int moved_id = p.id[10 * STENCIL_BLOCK + STENCIL_BLOCK - 1];
+  ok = ok && integrate_step(&par, prob, &p, dt) == 0;
+  predict_all(&q, dt);
+  q.x_in_order = 0;
+  ok = ok && derivs(&par, prob, &q, FORCE_STORE_ALL) == 0;
+  const double *const a[] = {p.x, p.h, p.rho, p.a, p.dudt};
+  const double *const b[] = {q.x, q.h, q.rho, q.a, q.dudt};
+  for (int k = 0; k < (int)(sizeof a / sizeof a[0]) && ok; k++)
+    ok = same_array(a[k], b[k], p.n);
+  if (cause == TOO_WIDE)
+    ok = ok && stencil_widest(p.gather_width, stencil_blocks(p.n)) >
+                   STENCIL_BLOCK;
+  else
+    ok = ok && p.id[10 * STENCIL_BLOCK + STENCIL_BLOCK] == moved_id;
+  particles_free(&p);
+  particles_free(&q);
+  return ok;
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
@@ -155,5 +232,15 @@ int main(void) {
              "v and u are (6) of the final a and du/dt", threads);
     check_true(&t, name, corrector_of_final_rates(threads));
   }
+  const char *const causes[] = {"a stencil wider than a block",
+                                "x out of order inside a share"};
+  for (int threads = 1; threads <= 3; threads++)
+    for (int cause = TOO_WIDE; cause <= OUT_OF_ORDER; cause++) {
+      char name[160];
+      snprintf(name, sizeof name, "%d thread(s), the sweep abandoned for %s: "
+               "bitwise derivs of the predicted state", threads,
+               causes[cause]);
+      check_true(&t, name, abandoned_step_is_derivs(threads, cause));
+    }
   return check_summary(&t, "test_cut");
 }

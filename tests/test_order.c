@@ -1,6 +1,8 @@
 /* The predictor's check of the order of x (integrate.c: each thread its
- * share of the particles, parallel.h, in chunks of PARTICLES_ORDER_CHUNK
- * from the share's start) and the sort it lets particles_sort skip: a
+ * share of the particles, in chunks of PARTICLES_ORDER_CHUNK from the
+ * share's start, or, in the one region of a step, block by block as the
+ * sweep needs them, a chunk being 16 blocks) and the sort it lets
+ * particles_sort skip: a
  * particle pushed past its right-hand neighbour, inside a chunk, across a
  * chunk boundary and across the boundary of two threads' shares, must come
  * out of the step sorted, with the same set of particles, on 1, 2 and 3

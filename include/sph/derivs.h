@@ -53,8 +53,10 @@ struct derivs_sweep {
  * results is to be done again). On return the thread's own particles are
  * done, the others' only after a barrier. derivs_share returns 0, or 1 if
  * the sweep was abandoned (by ahead, or by a block that needs a stencil
- * wider than most_width): then not every block of the share is done, nor
- * is derivs_share_end to be called. Else 0: call derivs. */
+ * wider than most_width): then not every block of the share is done. A
+ * sweep that can be abandoned has most_width < STENCIL_BLOCK, and its
+ * caller does not call derivs_share_end (no pair loop is left out; its
+ * barrier would wait for threads that have left). Else 0: call derivs. */
 int derivs_prepare_shares(const struct params *par,
                           const struct problem *prob, struct particles *p,
                           enum force_store store);
