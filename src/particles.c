@@ -23,12 +23,13 @@ static const size_t DOUBLE_FIELDS[] = {
     offsetof(struct particles, omega),    offsetof(struct particles, alpha),
     offsetof(struct particles, dalpha),   offsetof(struct particles, dalpha0),
     offsetof(struct particles, divv),     offsetof(struct particles, divv0),
-    offsetof(struct particles, v_new),    offsetof(struct particles, u_new),
-    offsetof(struct particles, alpha_new),
 };
 /* Per-particle arrays live only within a step (particles.h): allocated
  * like the others, but neither sorted nor copied. */
 static const size_t SCRATCH_FIELDS[] = {
+    offsetof(struct particles, v_new),
+    offsetof(struct particles, u_new),
+    offsetof(struct particles, alpha_new),
     offsetof(struct particles, rho_last),
 };
 static const size_t INT_FIELDS[] = {
