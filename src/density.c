@@ -30,7 +30,7 @@ enum { DENSITY_KMAX = 4, DENSITY_GAPS = STENCIL_BLOCK + DENSITY_KMAX };
 struct density_block {
   int start, end;
   int width;                    /* the stencil half-width in use */
-  int most;                     /* the widest it may use (DENSITY_ANY_WIDTH) */
+  int max_width;                /* the widest it may use (DENSITY_ANY_WIDTH) */
   int glo, ghi;                 /* ghost window of the last edge particle */
   double hinv[STENCIL_BLOCK];   /* 1 / h for the trial h of each particle */
   double room[STENCIL_BLOCK];   /* stencil_room for width */
@@ -240,27 +240,27 @@ static void density_set_width(const struct particles *p,
 }
 
 /* The smallest width that covers the block for the h of hinv, searched
- * from guess; more than blk->most if it is wider than that (then x is
- * read only within blk->most + 1 particles of the block). Any width: with
+ * from guess; more than blk->max_width if it is wider than that (then x is
+ * read only within blk->max_width + 1 particles of the block). Any width: with
  * a negative h, every particle (stencil_half_width). */
 static int density_width_for(const struct particles *p,
                              const struct density_block *blk,
                              const double *hinv, int guess) {
-  if (blk->most >= p->n - 1) /* no bound in [0, n) */
+  if (blk->max_width >= p->n - 1) /* no bound in [0, n) */
     return stencil_half_width(p->x, p->n, blk->start, blk->end, hinv,
                               p->support, guess);
   return stencil_half_width_within(p->x, p->n, blk->start, blk->end, hinv,
-                                   p->support, guess, blk->most);
+                                   p->support, guess, blk->max_width);
 }
 
 /* Widens the block's stencil if it does not cover its trial h (hinv).
- * Returns 0, or -1 if that takes more than blk->most. */
+ * Returns 0, or -1 if that takes more than blk->max_width. */
 static int density_cover(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
   if (stencil_room_covers(blk->room, blk->hinv, len, p->support))
     return 0;
   const int width = density_width_for(p, blk, blk->hinv, blk->width);
-  if (width > blk->most)
+  if (width > blk->max_width)
     return -1;
   density_set_width(p, blk, width);
   return 0;
@@ -307,10 +307,10 @@ static void inverse_hfac_masses(double hfac, const double *restrict m,
 
 /* What a block's density starts from and how far it may look: the first
  * guess of (7) is rho_first (of the block's particles), and no stencil is
- * wider than most_width (density.h). */
+ * wider than max_width (density.h). */
 struct density_start {
   const double *rho_first;
-  int most_width;
+  int max_width;
 };
 
 /* Block b: "h from (7), then rho from (1)", iterations times (update_h),
@@ -321,7 +321,7 @@ struct density_start {
  * and (1) as (sigma / h) sum_b m_b f(q): no division in the iterations.
  * The h kept is 1 over the last trial's 1/h, and p->hinv is 1/h of that h
  * (as everywhere, and as a restart recomputes it). Returns 0, or -1 if
- * the block needs a stencil wider than from.most_width. */
+ * the block needs a stencil wider than from.max_width. */
 static int density_block_compute(const struct params *par, double hfac,
                                  struct particles *p, int b, int iterations,
                                  int update_h, struct density_start from,
@@ -331,10 +331,10 @@ static int density_block_compute(const struct params *par, double hfac,
   blk.end = stencil_block_stop(p->n, b);
   blk.glo = blk.ghi = p->n;
   blk.gap_width = 0;
-  blk.most = from.most_width;
-  density_set_width(p, &blk, p->gather_width[b] < blk.most
+  blk.max_width = from.max_width;
+  density_set_width(p, &blk, p->gather_width[b] < blk.max_width
                                  ? p->gather_width[b]
-                                 : blk.most);
+                                 : blk.max_width);
   const int len = blk.end - blk.start;
   const double norm = kernel_info(p->kernel)->norm;
   const double *restrict m = p->m + blk.start;
@@ -385,7 +385,7 @@ static int density_block_compute(const struct params *par, double hfac,
       hinv_out[k] = hinv[k];
   }
   const int kept_width = density_kept_width(p, &blk, hinv_out);
-  if (kept_width > blk.most)
+  if (kept_width > blk.max_width)
     return -1;
   p->gather_width[b] = kept_width;
   if (finish)
@@ -564,10 +564,10 @@ static struct density_pass blockwise_pass(const struct params *par) {
 }
 
 int density_block(const struct params *par, struct particles *p, int b,
-                  const double *rho_first, int most_width,
+                  const double *rho_first, int max_width,
                   density_finish_fn finish) {
   const struct density_pass pass = blockwise_pass(par);
-  const struct density_start from = {rho_first, most_width};
+  const struct density_start from = {rho_first, max_width};
   return density_block_compute(par, pass.hfac, p, b, pass.iterations,
                                pass.update_h, from, finish);
 }

@@ -10,6 +10,7 @@
 #include "sph/shares.h"
 #include "sph/stencil.h"
 
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 
@@ -55,16 +56,17 @@ static int sweep_density(const struct params *par, struct particles *p,
                          int b, const struct derivs_sweep *sweep) {
   if (!sweep)
     return density_block(par, p, b, p->rho, DENSITY_ANY_WIDTH, after_density);
-  return density_block(par, p, b, sweep->rho_first, sweep->most_width,
+  return density_block(par, p, b, sweep->rho_first, sweep->max_width,
                        after_density);
 }
 
 /* The sweep's call before the density of a block that reads block c, if
- * c is none of the share's [first, stop) two first and two last blocks:
- * nonzero to abandon the sweep. */
+ * c is none of the share's [first, stop) DERIVS_SWEEP_EDGE first and last
+ * blocks: nonzero to abandon the sweep. */
 static int sweep_ahead(const struct derivs_sweep *sweep, int c, int first,
                        int stop) {
-  if (!sweep || !sweep->ahead || c < first + 2 || c >= stop - 2)
+  const int edge = DERIVS_SWEEP_EDGE;
+  if (!sweep || !sweep->ahead || c < first + edge || c >= stop - edge)
     return 0;
   return sweep->ahead(sweep->ahead_ctx, c);
 }
@@ -83,12 +85,14 @@ static int sweep_ahead(const struct derivs_sweep *sweep, int c, int first,
  * about 100): derivs_share_end, after a barrier. Each block's pair loop
  * is followed by the switch's rates of its particles (they need its div
  * v) and by the sweep's after, which the end of the step uses to run on
- * each end block as soon as its last stencil block's pair loop is done;
- * the density of each block but the share's first two by the sweep's
- * ahead for the block after it (the predictor, one block ahead). */
+ * each end block as soon as its last stencil block's pair loop is done.
+ * The density of a block is preceded by the sweep's ahead for the block
+ * after it, when that is not an edge block (the predictor, one block
+ * ahead). */
 int derivs_share(const struct params *par, struct particles *p,
                  enum force_store store, const struct shares *s,
                  const struct derivs_sweep *sweep) {
+  assert(!sweep || !sweep->ahead || sweep->max_width < STENCIL_BLOCK);
   int start, end;
   shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
   const int first = start / STENCIL_BLOCK; /* [first, stop): none if empty */

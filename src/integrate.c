@@ -2,6 +2,7 @@
 #include "sph/parallel.h"
 #include "sph/shares.h"
 
+#include "sph/density.h"
 #include "sph/derivs.h"
 #include "sph/eos.h"
 #include "sph/stencil.h"
@@ -143,7 +144,8 @@ static void touch_range(double *array, int start, int end) {
     page[end - 1] = page[end - 1];
 }
 
-void integrate_touch(const struct params *par, struct particles *p) {
+void integrate_touch(const struct params *par, const struct problem *prob,
+                     struct particles *p) {
   const int n = p->n;
   const int evolve_u = evolves_u(par);
   const int evolve_alpha = evolves_alpha(par);
@@ -152,7 +154,7 @@ void integrate_touch(const struct params *par, struct particles *p) {
   const int used[] = {1,        1,
                       1,        1,
                       evolve_u, alpha_changes(par),
-                      evolve_alpha, 1};
+                      evolve_alpha, density_blockwise(par, prob->periodic)};
   enum { NPARTNERS = sizeof partners / sizeof partners[0] };
 #pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
   {
@@ -391,30 +393,38 @@ static void finish_swept(void *ctx, int b) {
   }
 }
 
+/* The widest stencil of the step's one region: a block's density and
+ * pair loop then read only the blocks beside it (the room of a width K
+ * is measured to the particles K + 1 away), which are predicted and
+ * whose density is done when the sweep comes to it; no pair loop is left
+ * out either (derivs_share_end). */
+enum { SWEEP_MAX_WIDTH = STENCIL_BLOCK - 1 };
+
 /* The predictor of a thread's share of blocks [first, stop) as its sweep
- * needs it: the first two and last two blocks before the sweep (other
- * shares' density reads them), then each other block just before the
- * density of the block before it (derivs_sweep's ahead), so that the
- * sweep reads x, v and u from cache. The order of x is checked as each
- * block is moved: within it, and with the block before it (and the one
- * after it, if already moved). Blocks [first, next) and [last, stop) are
- * done. */
-struct predict_ahead {
+ * needs it: the share's DERIVS_SWEEP_EDGE first and last blocks before
+ * the sweep (other shares' density reads them), then each other block
+ * just before the density of the block before it (derivs_sweep's ahead),
+ * so that the sweep reads x, v and u from cache. The order of x is
+ * checked as each block is moved: within it, and with the block before it
+ * (and the one after it, if already moved). Blocks [first, next) and
+ * [last, stop) are done. */
+struct share_predictor {
   struct particles *p;
   double dt;
   int evolve_u, evolve_alpha;
   int first, stop, next, last;
-  int disorder;   /* the thread's blocks are out of order */
-  int *abandoned; /* the team's: some thread abandoned its sweep */
+  int disorder;        /* the thread's blocks are out of order */
+  int *team_abandoned; /* some thread of the team abandoned its sweep */
 };
 
+/* The first particle of block b, or n past the last block. */
 static int block_start(const struct particles *p, int b) {
   return b * STENCIL_BLOCK < p->n ? b * STENCIL_BLOCK : p->n;
 }
 
 /* Blocks [from, to) of the share, with the order checked within them and
  * with the blocks beside them that are done. */
-static void predict_blocks(struct predict_ahead *a, int from, int to) {
+static void predict_blocks(struct share_predictor *a, int from, int to) {
   struct particles *const p = a->p;
   const int start = block_start(p, from), end = block_start(p, to);
   if (end <= start)
@@ -426,10 +436,10 @@ static void predict_blocks(struct predict_ahead *a, int from, int to) {
                                         done_after ? end + 1 : end);
 }
 
-/* The first two and the last two blocks of the share. */
-static void predict_edges(struct predict_ahead *a) {
-  const int head = a->first + 2 < a->stop ? a->first + 2 : a->stop;
-  const int tail = a->stop - 2 > head ? a->stop - 2 : head;
+static void predict_edges(struct share_predictor *a) {
+  const int edge = DERIVS_SWEEP_EDGE;
+  const int head = a->first + edge < a->stop ? a->first + edge : a->stop;
+  const int tail = a->stop - edge > head ? a->stop - edge : head;
   predict_blocks(a, a->first, head);
   a->next = head;
   predict_blocks(a, tail, a->stop);
@@ -437,43 +447,68 @@ static void predict_edges(struct predict_ahead *a) {
 }
 
 /* Blocks up to c (derivs_sweep's ahead): nonzero if x is out of order in
- * them, or another thread has abandoned its sweep. */
+ * the thread's blocks, or another thread has abandoned its sweep. */
 static int predict_up_to(void *ctx, int c) {
-  struct predict_ahead *a = ctx;
+  struct share_predictor *a = ctx;
   while (a->next <= c && a->next < a->last) {
     predict_blocks(a, a->next, a->next + 1);
     a->next++;
   }
-  int abandoned;
+  int team_abandoned;
 #pragma omp atomic read
-  abandoned = *a->abandoned;
-  return a->disorder || abandoned;
+  team_abandoned = *a->team_abandoned;
+  return a->disorder || team_abandoned;
 }
 
 /* The rest of the share, when the sweep is abandoned. */
-static void predict_rest(struct predict_ahead *a) {
+static void predict_rest(struct share_predictor *a) {
   predict_blocks(a, a->next, a->last);
   a->next = a->last;
 }
 
+/* A thread's share [start, end) of derivs (5) in the step's one region,
+ * with the predictor one block ahead and the end of the step (6) as each
+ * block's pair loop is done (the time of the sweep's end into *busy).
+ * Returns 0, or 1 if the sweep was abandoned. */
+static int sweep_share(const struct params *par, struct particles *p,
+                       double dt, enum force_store store,
+                       struct share_predictor *predictor, int start, int end,
+                       double begun, double *busy, double *dt_min,
+                       int *healthy) {
+  struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
+  const struct derivs_sweep sweep = {.rho_first = p->rho_last,
+                                     .max_width = SWEEP_MAX_WIDTH,
+                                     .ahead = predict_up_to,
+                                     .ahead_ctx = predictor,
+                                     .after = finish_swept,
+                                     .after_ctx = &f};
+  if (derivs_share(par, p, store, &p->shares, &sweep) != 0)
+    return 1;
+  *busy = parallel_seconds() - begun;
+  if (f.done < end)
+    finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
+  *dt_min = f.dt_min;
+  *healthy = f.healthy;
+  return 0;
+}
+
 /* The whole step in one parallel region, when derivs_prepare_shares. Each
- * thread predicts the first two and last two blocks of its share, and
- * after a barrier every thread checks the order of x across all shares
- * (the same answer on all). In order, each goes on with its share of
- * derivs, predicting each other block just before the sweep reads it,
- * and with the end of the step as each block's pair loop is done. A
- * step's threads so meet four times (the start, the barrier after the
- * predictor's edges, one in derivs, the end) instead of seven (three
- * regions and a barrier), and under OMP_WAIT_POLICY=passive each meeting
- * can cost a sleep and a wake-up (perf stat, 10^5 particles on 2 threads,
- * with five meetings: 5.0 context switches per step, against 7.1). The
- * density writes p->rho while the last step's rho, its first guess of
- * (7), is kept in p->rho_last; no stencil is wider than STENCIL_BLOCK - 1
- * (then a block's density and pair loop read only the blocks beside it,
- * and no second pass of the pair loop is needed: derivs_share_end). If x
- * comes out of order, or a stencil must be wider, the sweep is abandoned
- * (by every thread once one does): the rest is predicted, p->rho is the
- * last step's again, and 1 is returned (the caller sorts and does derivs
+ * thread predicts the first and last blocks of its share, and after a
+ * barrier every thread checks the order of x across all shares (the same
+ * answer on all). In order, each goes on with its share of derivs,
+ * predicting each other block just before the sweep reads it, and with
+ * the end of the step as each block's pair loop is done. A step's threads
+ * so meet four times (the start, the barrier after the predictor's edges,
+ * one in derivs, the end) instead of seven (three regions and a barrier),
+ * and under OMP_WAIT_POLICY=passive each meeting can cost a sleep and a
+ * wake-up (perf stat, 10^5 particles on 2 threads, with five meetings:
+ * 5.0 context switches per step, against 7.1). The density writes p->rho
+ * while the last step's rho, its first guess of (7), is kept in
+ * p->rho_last; no stencil is wider than SWEEP_MAX_WIDTH. If x comes out
+ * of order, or a stencil must be wider, the sweep is abandoned (the other
+ * threads leave theirs at their next block to predict, or finish it: its
+ * results are not used): the rest is predicted, p->rho is the last
+ * step's again, and 1 is returned (the caller sorts and does derivs
  * again: the same numbers as if the sweep had not begun). Else 0, with
  * *checks filled. The cut is p->shares, rebalanced after the region from
  * the time at which each thread ended its sweep, counted from one clock
@@ -485,7 +520,7 @@ static int step_by_shares(const struct params *par, struct particles *p,
   const int n = p->n;
   const struct shares *const cut = &p->shares; /* not changed in the region */
   double dt_min = HUGE_VAL, busy[SHARES_MAX_THREADS];
-  int healthy = 1, team = 1, disorder = 0, in_order = 1, abandoned = 0;
+  int healthy = 1, team = 1, disorder = 0, in_order = 1, team_abandoned = 0;
   swap_arrays(&p->rho, &p->rho_last);
   const double begun = parallel_seconds();
 #pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
@@ -496,11 +531,13 @@ static int step_by_shares(const struct params *par, struct particles *p,
     shares_of(cut, n, thread, threads, &start, &end);
     const int first = start / STENCIL_BLOCK;
     const int stop = end > start ? stencil_blocks(end) : first;
-    struct predict_ahead ahead = {p,     dt,    evolves_u(par),
-                                  evolves_alpha(par), first, stop,
-                                  first, stop,  0,     &abandoned};
-    predict_edges(&ahead);
-    if (ahead.disorder) {
+    struct share_predictor predictor = {
+        .p = p,          .dt = dt,       .evolve_u = evolves_u(par),
+        .evolve_alpha = evolves_alpha(par),
+        .first = first,  .stop = stop,   .next = first,
+        .last = stop,    .disorder = 0,  .team_abandoned = &team_abandoned};
+    predict_edges(&predictor);
+    if (predictor.disorder) {
 #pragma omp atomic write
       disorder = 1;
     }
@@ -511,26 +548,17 @@ static int step_by_shares(const struct params *par, struct particles *p,
       team = threads;
       in_order = ordered;
     }
-    if (ordered) {
-      struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
-      const struct derivs_sweep sweep = {p->rho_last,   STENCIL_BLOCK - 1,
-                                         predict_up_to, &ahead,
-                                         finish_swept,  &f};
-      if (derivs_share(par, p, store, cut, &sweep) != 0) { /* (5), (6) */
+    double unused;
+    if (ordered &&
+        sweep_share(par, p, dt, store, &predictor, start, end, begun,
+                    thread < SHARES_MAX_THREADS ? &busy[thread] : &unused,
+                    &dt_min, &healthy) != 0) {
 #pragma omp atomic write
-        abandoned = 1;
-      } else {
-        if (thread < SHARES_MAX_THREADS)
-          busy[thread] = parallel_seconds() - begun;
-        if (f.done < end)
-          finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
-      }
-      dt_min = f.dt_min;
-      healthy = f.healthy;
+      team_abandoned = 1;
     }
-    predict_rest(&ahead); /* none left unless abandoned or out of order */
+    predict_rest(&predictor); /* none left unless out of order or abandoned */
   }
-  if (!in_order || abandoned) {
+  if (!in_order || team_abandoned) {
     swap_arrays(&p->rho, &p->rho_last);
     return 1;
   }
@@ -540,6 +568,18 @@ static int step_by_shares(const struct params *par, struct particles *p,
   return 0;
 }
 
+/* Whether the step is to try the one region: derivs_prepare_shares, and
+ * the last step's stencils (each block's first guess) no wider than the
+ * region's. A region abandoned for a wide stencil does the step twice:
+ * while a stencil stays wide (a cluster of particles with fixed h), the
+ * step goes the other way at once, with the same numbers. */
+static int one_region(const struct params *par, const struct problem *prob,
+                      struct particles *p, enum force_store store) {
+  return derivs_prepare_shares(par, prob, p, store) &&
+         stencil_widest(p->gather_width, stencil_blocks(p->n)) <=
+             SWEEP_MAX_WIDTH;
+}
+
 int integrate_step_checked(const struct params *par,
                            const struct problem *prob, struct particles *p,
                            double dt, enum force_store store,
@@ -547,7 +587,7 @@ int integrate_step_checked(const struct params *par,
   const int evolve_u = evolves_u(par);
   const int evolve_alpha = evolves_alpha(par);
   swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
-  if (derivs_prepare_shares(par, prob, p, store)) {
+  if (one_region(par, prob, p, store)) {
     if (step_by_shares(par, p, dt, store, checks) == 0)
       return 0;
     p->x_in_order = 0; /* predicted, and to be sorted by derivs */

@@ -545,7 +545,7 @@ static int run_from(const struct params *par, const char *snapshot) {
   const double t0 = wall_seconds();
   int rc = snapshot ? resume(&r, snapshot) : start(&r);
   if (rc == 0)
-    integrate_touch(par, &r.p); /* the kernel's page zeroing, before the loop */
+    integrate_touch(par, r.prob, &r.p); /* the kernel's page zeroing, first */
   const double t1 = wall_seconds();
   r.write_seconds = 0.0; /* count only the writes inside the loop */
   if (rc == 0)

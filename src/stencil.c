@@ -44,8 +44,8 @@ static int covers(const double *x, int n, int start, int end,
  * guess brackets the smallest covering K, a bisection finds it. */
 int stencil_half_width_within(const double *x, int n, int start, int end,
                               const double *hinv, double support, int guess,
-                              int most) {
-  int good = min_int(max_int(guess, 0), most), bad = -1;
+                              int max_width) {
+  int good = min_int(max_int(guess, 0), max_width), bad = -1;
   /* covers(good), !covers(bad) */
   if (covers(x, n, start, end, hinv, support, good)) {
     for (int step = 1; good - step >= 0; step *= 2) {
@@ -57,10 +57,11 @@ int stencil_half_width_within(const double *x, int n, int start, int end,
     }
   } else {
     bad = good;
-    if (bad >= most || !covers(x, n, start, end, hinv, support, most))
-      return most + 1;
-    for (int step = 1;; step *= 2) { /* ends: most covers */
-      good = min_int(bad + step, most);
+    if (bad >= max_width ||
+        !covers(x, n, start, end, hinv, support, max_width))
+      return max_width + 1;
+    for (int step = 1;; step *= 2) { /* ends: max_width covers */
+      good = min_int(bad + step, max_width);
       if (covers(x, n, start, end, hinv, support, good))
         break;
       bad = good;

@@ -43,12 +43,13 @@ static int same_checks(const struct step_checks *a,
 }
 
 /* steps steps with the cut held at first_share blocks for thread 0 (and
- * the rest even), or even when first_share is 0; the checks of the last.
+ * the rest even; with empty_second, none for thread 1 and the rest for
+ * thread 2 of 3), or even when first_share is 0; the checks of the last.
  * With cross, the particle before block first_share first moves 1.5 gaps
  * to the right in the first step. 0 if a step failed or the region had
  * fewer threads than asked (the cut is then not used). */
 static int run(struct particles *p, struct step_checks *last, int threads,
-               int first_share, int cross_at, int steps) {
+               int first_share, int empty_second, int cross_at, int steps) {
   struct params par;
   const struct problem *prob = SIM_START(&par, p, CUT_SETUP);
   int ok = 1;
@@ -64,6 +65,8 @@ static int run(struct particles *p, struct step_checks *last, int threads,
         p->shares.cut[t] =
             first_share + (p->shares.nblocks - first_share) * (t - 1) /
                               (threads - 1);
+      if (empty_second)
+        p->shares.cut[2] = first_share;
     }
     ok = integrate_step_checked(&par, prob, p, DT, FORCE_STORE_ALL, last) ==
          0;
@@ -72,12 +75,14 @@ static int run(struct particles *p, struct step_checks *last, int threads,
   return ok;
 }
 
-static int same_as_even(int threads, int first_share, int cross, int steps) {
+static int same_as_even(int threads, int first_share, int empty_second,
+                        int cross, int steps) {
   struct particles even, skewed;
   struct step_checks c_even, c_skewed;
   const int cross_at = cross ? first_share : 0;
-  int ok = run(&even, &c_even, threads, 0, cross_at, steps) &&
-           run(&skewed, &c_skewed, threads, first_share, cross_at, steps);
+  int ok = run(&even, &c_even, threads, 0, 0, cross_at, steps) &&
+           run(&skewed, &c_skewed, threads, first_share, empty_second,
+               cross_at, steps);
   const int n = even.n;
   ok = ok && skewed.n == n && same_checks(&c_even, &c_skewed);
   const double *const a[] = {even.x, even.v, even.u, even.rho, even.h,
@@ -139,13 +144,15 @@ static int corrector_of_final_rates(int threads) {
   return ok;
 }
 
-/* The set-ups of the steps that the one region abandons (integrate.c),
- * on q, set up afresh: 300 particles from block 20 on packed as above
- * (a stencil wider than a block, with fixed h), or, with variable h, the
- * last particle of block 10 (inside a thread's share, so that the sweep
- * has begun) sent 1.5 gaps to the right in one step of dt (x out of
- * order). */
-enum abandon_cause { TOO_WIDE, OUT_OF_ORDER };
+/* The set-ups of the steps that the one region abandons or does not try
+ * (integrate.c), on q, set up afresh. With fixed h, 300 particles from
+ * block 20 on packed as above after derivs (the region finds a stencil
+ * wider than a block in the sweep and abandons it), or before it (the
+ * last step's stencils are that wide: the region is not tried). With
+ * variable h, the last particle of block 10 (inside a thread's share, so
+ * that the sweep has begun) sent 1.5 gaps to the right in one step of dt
+ * (x out of order). */
+enum abandon_cause { WIDENS, STAYS_WIDE, OUT_OF_ORDER, NCAUSES };
 
 static const struct problem *abandoned_setup(struct params *par,
                                              struct particles *q,
@@ -154,12 +161,12 @@ static const struct problem *abandoned_setup(struct params *par,
   /* fixed h keeps the packed particles' stencils wide; with varh, the
    * first guess of (7) is the last step's rho */
   const struct problem *prob =
-      SIM_START(par, q, CUT_SETUP, cause == TOO_WIDE ? "varh=0" : "varh=1");
-  if (cause == TOO_WIDE) {
+      SIM_START(par, q, CUT_SETUP, cause == OUT_OF_ORDER ? "varh=1" : "varh=0");
+  if (cause != OUT_OF_ORDER)
     pack_cluster(q);
-    if (derivs(par, prob, q, FORCE_STORE_ALL) != 0)
-      return NULL;
-  } else {
+  if (cause == STAYS_WIDE && derivs(par, prob, q, FORCE_STORE_ALL) != 0)
+    return NULL;
+  if (cause == OUT_OF_ORDER) {
     const int i = 10 * STENCIL_BLOCK + STENCIL_BLOCK - 1;
     q->v[i] = 1.5 * (q->x[i + 1] - q->x[i]) / dt;
   }
@@ -177,13 +184,13 @@ static void predict_all(struct particles *q, double dt) {
   }
 }
 
-/* A step that the one region abandons is, bit for bit, derivs of the
- * predicted state (sorted): x, h, rho (whose first guess in (7) is the
- * last step's rho: rho_last), a and du/dt; and the sweep was abandoned
- * for the cause meant (the gather widths over a block, or a particle
- * sorted one place on). */
+/* A step that the one region abandons (or does not try) is, bit for bit,
+ * derivs of the predicted state (sorted): x, h, rho (whose first guess in
+ * (7) is the last step's rho: rho_last), a and du/dt; and the cause was
+ * the one meant (the gather widths over a block, or a particle sorted one
+ * place on). */
 static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
-  const double dt = cause == TOO_WIDE ? 1e-12 : DT;
+  const double dt = cause == OUT_OF_ORDER ? DT : 1e-12;
   struct params par;
   struct particles p, q;
   sim_set_threads(threads);
@@ -198,7 +205,7 @@ static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
   const double *const b[] = {q.x, q.h, q.rho, q.a, q.dudt};
   for (int k = 0; k < (int)(sizeof a / sizeof a[0]) && ok; k++)
     ok = same_array(a[k], b[k], p.n);
-  if (cause == TOO_WIDE)
+  if (cause != OUT_OF_ORDER)
     ok = ok && stencil_widest(p.gather_width, stencil_blocks(p.n)) >
                    STENCIL_BLOCK;
   else
@@ -213,18 +220,24 @@ int main(void) {
   const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
   for (int threads = 2; threads <= 3; threads++) {
     sim_set_threads(threads);
-    const int firsts[] = {1, 5, nblocks / 3 + 1, nblocks - threads};
+    /* 1-4 blocks: shares of fewer blocks than two sets of edge blocks */
+    const int firsts[] = {1, 2, 3, 4, 5, nblocks / 3 + 1, nblocks - threads};
     char name[160];
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < (int)(sizeof firsts / sizeof firsts[0]); k++) {
       snprintf(name, sizeof name, "%d threads, thread 0 with %d of %d "
                "blocks: bitwise the even cut's %d steps", threads,
                firsts[k], nblocks, STEPS);
-      check_true(&t, name, same_as_even(threads, firsts[k], 0, STEPS));
+      check_true(&t, name, same_as_even(threads, firsts[k], 0, 0, STEPS));
+    }
+    if (threads == 3) {
+      snprintf(name, sizeof name, "3 threads, thread 1 with none of the "
+               "blocks: bitwise the even cut's %d steps", STEPS);
+      check_true(&t, name, same_as_even(threads, firsts[5], 1, 0, STEPS));
     }
     snprintf(name, sizeof name, "%d threads, a crossing at the boundary of "
              "a cut at %d blocks: bitwise the even cut's step", threads,
-             firsts[2]);
-    check_true(&t, name, same_as_even(threads, firsts[2], 1, 1));
+             firsts[5]);
+    check_true(&t, name, same_as_even(threads, firsts[5], 0, 1, 1));
   }
   for (int threads = 1; threads <= 3; threads++) {
     char name[128];
@@ -232,14 +245,15 @@ int main(void) {
              "v and u are (6) of the final a and du/dt", threads);
     check_true(&t, name, corrector_of_final_rates(threads));
   }
-  const char *const causes[] = {"a stencil wider than a block",
-                                "x out of order inside a share"};
+  const char *const causes[NCAUSES] = {
+      "the sweep abandoned for a stencil wider than a block",
+      "the region not tried, the last step's stencils that wide",
+      "the sweep abandoned for x out of order inside a share"};
   for (int threads = 1; threads <= 3; threads++)
-    for (int cause = TOO_WIDE; cause <= OUT_OF_ORDER; cause++) {
+    for (int cause = 0; cause < NCAUSES; cause++) {
       char name[160];
-      snprintf(name, sizeof name, "%d thread(s), the sweep abandoned for %s: "
-               "bitwise derivs of the predicted state", threads,
-               causes[cause]);
+      snprintf(name, sizeof name, "%d thread(s), %s: bitwise derivs of the "
+               "predicted state", threads, causes[cause]);
       check_true(&t, name, abandoned_step_is_derivs(threads, cause));
     }
   return check_summary(&t, "test_cut");

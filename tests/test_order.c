@@ -1,12 +1,13 @@
 /* The predictor's check of the order of x (integrate.c: each thread its
  * share of the particles, in chunks of PARTICLES_ORDER_CHUNK from the
- * share's start, or, in the one region of a step, block by block as the
- * sweep needs them, a chunk being 16 blocks) and the sort it lets
- * particles_sort skip: a
- * particle pushed past its right-hand neighbour, inside a chunk, across a
- * chunk boundary and across the boundary of two threads' shares, must come
- * out of the step sorted, with the same set of particles, on 1, 2 and 3
- * threads; a step with nothing crossing leaves them in their order. Both
+ * share's start; in the step's one region, block by block as the sweep
+ * needs them, the edge blocks of each share first) and the sort it lets
+ * particles_sort skip: a particle pushed past its right-hand neighbour,
+ * inside a chunk, across a chunk boundary, where a share's edge blocks
+ * meet its other blocks, and across the boundary of two threads' shares,
+ * must come out of the step sorted, with the same set of particles, on
+ * 1, 2 and 3 threads; a step with nothing crossing leaves them in their
+ * order. Both
  * ways of running a step are checked: the whole step in one parallel
  * region (blockwise density), and a region per pass (grad-h density).
  * particles_sort's own scan (used when the predictor did not check, as
@@ -117,6 +118,20 @@ static void crossings_on(struct check_tally *t, int path, int threads,
              "%d's first chunk boundary is sorted", PATH_NAMES[path],
              threads, s);
     check_true(t, name, step_with_crossing(word, start + CHUNK - 1, &id));
+  }
+  for (int s = 0; s < threads; s++) { /* where the edge blocks end */
+    int start, end;
+    parallel_share_of(n, STENCIL_BLOCK, s, threads, &start, &end);
+    const int first = start / STENCIL_BLOCK, stop = stencil_blocks(end);
+    const int seams[] = {first + DERIVS_SWEEP_EDGE, stop - DERIVS_SWEEP_EDGE};
+    for (int k = 0; k < 2; k++) {
+      snprintf(name, sizeof name, "%s, %d thread(s): a crossing where share "
+               "%d's %s edge blocks meet the others (block %d) is sorted",
+               PATH_NAMES[path], threads, s, k == 0 ? "first" : "last",
+               seams[k]);
+      check_true(t, name,
+                 step_with_crossing(word, seams[k] * STENCIL_BLOCK - 1, &id));
+    }
   }
 }
 

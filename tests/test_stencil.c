@@ -32,22 +32,23 @@ static int covers(const double *x, int start, int end, const double *hinv,
 
 /* stencil_half_width_within of block [start, start + STENCIL_BLOCK), whose
  * width is want, for a bound below, at and above it, from guesses below
- * and above: want or most + 1, also with every x farther than most + 1
- * from the block made NaN (it must not read them). */
+ * and above: want or max_width + 1, also with every x farther than
+ * max_width + 1 from the block made NaN (it must not read them). */
 static int within_agrees(const double *x, const double *hinv, int start,
                          int want) {
   static double poisoned[N];
   const int end = start + STENCIL_BLOCK;
   int ok = 1;
-  for (int most = want - 3; most <= want + 3; most++) {
-    if (most < 0)
+  for (int max_width = want - 3; max_width <= want + 3; max_width++) {
+    if (max_width < 0)
       continue;
     for (int i = 0; i < N; i++)
-      poisoned[i] = i < start - most - 1 || i > end + most ? NAN : x[i];
-    const int expect = want <= most ? want : most + 1;
+      poisoned[i] =
+          i < start - max_width - 1 || i > end + max_width ? NAN : x[i];
+    const int expect = want <= max_width ? want : max_width + 1;
     for (int guess = 0; guess <= want + 10; guess += 5)
       ok &= stencil_half_width_within(poisoned, N, start, end, hinv + start,
-                                      SUPPORT, guess, most) == expect;
+                                      SUPPORT, guess, max_width) == expect;
   }
   return ok;
 }
@@ -86,8 +87,8 @@ int main(void) {
   check_true(&t, "half-width covers, and one less does not", minimal);
   check_true(&t, "the wide particles widen their block only (K > 50)",
              gather[2] > 50 && gather[1] == 2 && gather[3] == 2);
-  check_true(&t, "the search within most: the width if it is at most most, "
-             "else most + 1",
+  check_true(&t, "the search within max_width: the width if it is at most "
+             "max_width, else max_width + 1",
              within_agrees(x, hinv, 2 * STENCIL_BLOCK, gather[2]) &&
                  within_agrees(x, hinv, STENCIL_BLOCK, gather[1]));
 

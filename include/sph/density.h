@@ -32,17 +32,17 @@ int density_compute(const struct params *par, int periodic,
 /* 1 if density_compute is one pass of independent blocks (no grad-h, no
  * periodic ghosts): then density_block(b) for every block b of
  * STENCIL_BLOCK particles, in any order, with rho_first = p->rho and
- * most_width = DENSITY_ANY_WIDTH, then density_pair_widths, is the same.
+ * max_width = DENSITY_ANY_WIDTH, then density_pair_widths, is the same.
  * density_block takes the first guess of (7) from rho_first[i] (p->rho,
  * or the last step's rho kept elsewhere while p->rho is written anew) and
- * uses no stencil wider than most_width: it then reads x only within
- * most_width + 1 particles of the block. Returns 0, or -1 if the block
+ * uses no stencil wider than max_width: it then reads x only within
+ * max_width + 1 particles of the block. Returns 0, or -1 if the block
  * needs a wider stencil (its h, rho, hinv are then not all made, and
  * finish is not called). */
 int density_blockwise(const struct params *par, int periodic);
 enum { DENSITY_ANY_WIDTH = INT_MAX };
 int density_block(const struct params *par, struct particles *p, int b,
-                  const double *rho_first, int most_width,
+                  const double *rho_first, int max_width,
                   density_finish_fn finish);
 /* p->pair_width of every block, from the gather widths of all. */
 void density_pair_widths(struct particles *p);

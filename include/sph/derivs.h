@@ -19,20 +19,23 @@ int derivs(const struct params *par, const struct problem *prob,
 
 /* How a thread's sweep of derivs_share goes (NULL: the first guess of (7)
  * from p->rho, any width, no calls):
- * - density_block of every block with rho_first and most_width;
- * - ahead(ahead_ctx, c), if not NULL, before the density of a block that reads
- *   block c, for every block c of the share but its first two and last
- *   two, in increasing order (x there must then be made final; in the
- *   others it must be before derivs_share is called, in every share);
- *   nonzero abandons the sweep;
+ * - density_block of every block with rho_first and max_width;
+ * - ahead(ahead_ctx, c), if not NULL, before the density of a block that
+ *   reads block c, for every block c of the share but its
+ *   DERIVS_SWEEP_EDGE first and last (the edge blocks), in increasing
+ *   order: x there must then be made final (in the edge blocks of every
+ *   share it must be before derivs_share is called); nonzero abandons
+ *   the sweep, and a sweep with ahead must have max_width <
+ *   STENCIL_BLOCK (then it reads only the blocks beside each block);
  * - after(after_ctx, b), if not NULL, once the pair loop of block b is done
  *   (with the switch's rates of its particles), for each block of the
  *   share in increasing order. Also for a block whose pair loop the sweep
  *   left out (too wide): derivs_share_end then does every pair loop again
  *   and returns 1. */
+enum { DERIVS_SWEEP_EDGE = 2 };
 struct derivs_sweep {
   const double *rho_first;
-  int most_width;
+  int max_width;
   int (*ahead)(void *ctx, int c);
   void *ahead_ctx;
   void (*after)(void *ctx, int b);
@@ -53,8 +56,8 @@ struct derivs_sweep {
  * results is to be done again). On return the thread's own particles are
  * done, the others' only after a barrier. derivs_share returns 0, or 1 if
  * the sweep was abandoned (by ahead, or by a block that needs a stencil
- * wider than most_width): then not every block of the share is done. A
- * sweep that can be abandoned has most_width < STENCIL_BLOCK, and its
+ * wider than max_width): then not every block of the share is done. A
+ * sweep that can be abandoned has max_width < STENCIL_BLOCK, and its
  * caller does not call derivs_share_end (no pair loop is left out; its
  * barrier would wait for threads that have left). Else 0: call derivs. */
 int derivs_prepare_shares(const struct params *par,

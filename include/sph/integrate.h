@@ -31,12 +31,14 @@ int integrate_step(const struct params *par, const struct problem *prob,
 
 /* Maps the pages of the arrays that the step trades with those derivs and
  * the corrector fill (a0, du/dt0, div v0, v_new; u_new if adiabatic,
- * alpha_new with a switch, dalpha0 for mm97) for particles [0, n),
+ * alpha_new with a switch, dalpha0 for mm97, rho_last when the step can
+ * run in one region) for particles [0, n),
  * each thread its share, keeping their values: for a run to call before
  * its first step, which would otherwise pay for the kernel's zeroing of
  * them (at 10^7 particles on 1 thread, 5 steps took 34.3 ns per particle
  * and step without it, 28.2 with it). */
-void integrate_touch(const struct params *par, struct particles *p);
+void integrate_touch(const struct params *par, const struct problem *prob,
+                     struct particles *p);
 
 /* What integrate_step_checked learns of the new state on its way. */
 struct step_checks {

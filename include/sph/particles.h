@@ -47,9 +47,9 @@ struct particles {
   double *v_new, *u_new, *alpha_new;
   /* The last step's rho, the first guess of (7), while the step's one
    * parallel region writes p->rho anew (integrate.c): kept whole, so that
-   * a step that must start again (x out of order) starts from it. These
-   * four are live only within a step, after any sort: neither sorted nor
-   * copied with the particles. */
+   * a step that must start again (x out of order, a stencil too wide)
+   * starts from it. These four are live only within a step, after any
+   * sort: neither sorted nor copied with the particles. */
   double *rho_last;
   /* 1 if vsig and divv are of the last derivs call, 0 if it left them as
    * they were (force_compute's FORCE_STORE_RATES: a step with no output) */

@@ -45,13 +45,14 @@ int stencil_room_covers(const double *room, const double *hinv, int len,
 int stencil_half_width(const double *x, int n, int start, int end,
                        const double *hinv, double support, int guess);
 
-/* The same search kept to K <= most (most >= 0): the smallest K <= most
- * that covers, or most + 1 if none does. It reads x only within most + 1
- * particles of [start, end) (the room of K is measured to the particles
- * K + 1 away), so that it can run while x farther away is being changed. */
+/* The same search kept to K <= max_width (>= 0): the smallest such K that
+ * covers, or max_width + 1 if none does. It reads x only within
+ * max_width + 1 particles of [start, end) (the room of K is measured to
+ * the particles K + 1 away), so that it can run while x farther away is
+ * being changed. */
 int stencil_half_width_within(const double *x, int n, int start, int end,
                               const double *hinv, double support, int guess,
-                              int most);
+                              int max_width);
 
 /* The half-width of the pair loop of every block b: covers every j with
  * |x_i - x_j| < support max(h_i, h_j) for i in b, given each block's
