@@ -492,7 +492,7 @@ static int sweep_share(const struct params *par, struct particles *p,
   return 0;
 }
 
-/* The whole step in one parallel region, when derivs_prepare_shares. Each
+/* The whole step in one parallel region, when one_region (below). Each
  * thread predicts the first and last blocks of its share, and after a
  * barrier every thread checks the order of x across all shares (the same
  * answer on all). In order, each goes on with its share of derivs,

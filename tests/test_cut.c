@@ -9,9 +9,10 @@
  * sweep: v and u after a step must be the corrector (6) of the final
  * accelerations, also when a gather width exceeds a block (a cluster of
  * particles packed beside normal ones, whose supports then cover the
- * whole cluster): the region abandons such a step, as it does one whose
- * x comes out of order inside a share, and the step done again must be,
- * bit for bit, derivs of the predicted state. */
+ * whole cluster): the region does not try such a step, or abandons it if
+ * the stencils widen in the step, as it does one whose x comes out of
+ * order inside a share, and the step done again must be, bit for bit,
+ * derivs of the predicted state. */
 #include "sph/integrate.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
@@ -30,6 +31,17 @@
 
 enum { STEPS = 5 };
 static const double DT = 2e-6;
+
+/* Whether a step ran the one region (integrate.c): mark_region before it
+ * zeroes rho_last[0] (dead between steps), and the region leaves there
+ * the last step's rho, or, abandoned, the rho it began to write (block 0
+ * is the first of thread 0's edge blocks, whose density runs before any
+ * cause to abandon in these set-ups, but a crossing found at the first
+ * barrier, before any density). */
+static void mark_region(struct particles *p) { p->rho_last[0] = 0.0; }
+static int region_ran(const struct particles *p) {
+  return p->rho_last[0] != 0.0;
+}
 
 static int same_array(const double *a, const double *b, int n) {
   return memcmp(a, b, (size_t)n * sizeof *a) == 0;
@@ -68,9 +80,13 @@ static int run(struct particles *p, struct step_checks *last, int threads,
       if (empty_second)
         p->shares.cut[2] = first_share;
     }
+    mark_region(p);
     ok = integrate_step_checked(&par, prob, p, DT, FORCE_STORE_ALL, last) ==
          0;
-    ok = ok && p->shares.team == threads; /* set after the region */
+    /* the crossing is found at the region's first barrier, before any
+     * density: the step is sent back with rho_last as it was */
+    const int sent_back = cross_at > 0 && k == 0;
+    ok = ok && (sent_back || region_ran(p)) && p->shares.team == threads;
   }
   return ok;
 }
@@ -80,9 +96,10 @@ static int same_as_even(int threads, int first_share, int empty_second,
   struct particles even, skewed;
   struct step_checks c_even, c_skewed;
   const int cross_at = cross ? first_share : 0;
-  int ok = run(&even, &c_even, threads, 0, 0, cross_at, steps) &&
-           run(&skewed, &c_skewed, threads, first_share, empty_second,
-               cross_at, steps);
+  const int ok_even = run(&even, &c_even, threads, 0, 0, cross_at, steps);
+  const int ok_skewed = run(&skewed, &c_skewed, threads, first_share,
+                            empty_second, cross_at, steps);
+  int ok = ok_even && ok_skewed; /* both set up: both freed below */
   const int n = even.n;
   ok = ok && skewed.n == n && same_checks(&c_even, &c_skewed);
   const double *const a[] = {even.x, even.v, even.u, even.rho, even.h,
@@ -110,14 +127,17 @@ static void pack_cluster(struct particles *p) {
 
 /* One step after 300 particles from block 20 on are packed into a gap of
  * 1e-4 of their spacing: v and u are (6) of the step's final a and du/dt,
- * bit for bit, and the gather widths did exceed a block. */
-static int corrector_of_final_rates(int threads) {
+ * bit for bit, and the gather widths did exceed a block. Packed after the
+ * set-up's derivs (widen), the step's stencils widen in the sweep, which
+ * is abandoned after the end of the step has begun in its first blocks;
+ * with derivs after the packing, the region is not tried. */
+static int corrector_of_final_rates(int threads, int widen) {
   struct params par;
   struct particles p;
   const struct problem *prob = SIM_START(&par, &p, CUT_SETUP);
   pack_cluster(&p);
   sim_set_threads(threads);
-  int ok = derivs(&par, prob, &p, FORCE_STORE_ALL) == 0;
+  int ok = widen || derivs(&par, prob, &p, FORCE_STORE_ALL) == 0;
   const int n = p.n;
   double *before = malloc(4 * (size_t)n * sizeof *before);
   ok = ok && before != NULL;
@@ -127,8 +147,10 @@ static int corrector_of_final_rates(int threads) {
     memcpy(before + 2 * n, p.u, n * sizeof *before);
     memcpy(before + 3 * n, p.dudt, n * sizeof *before);
     const double dt = 1e-12;
+    mark_region(&p);
     ok = integrate_step(&par, prob, &p, dt) == 0 &&
-         stencil_widest(p.gather_width, stencil_blocks(n)) > STENCIL_BLOCK;
+         stencil_widest(p.gather_width, stencil_blocks(n)) > STENCIL_BLOCK &&
+         region_ran(&p) == widen;
     for (int i = 0; i < n && ok; i++) {
       const double *v0 = before, *a0 = before + n;
       const double *u0 = before + 2 * n, *du0 = before + 3 * n;
@@ -197,7 +219,9 @@ static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
   const struct problem *prob = abandoned_setup(&par, &p, cause, dt);
   int ok = prob != NULL && abandoned_setup(&par, &q, cause, dt) != NULL;
   const int moved_id = p.id[10 * STENCIL_BLOCK + STENCIL_BLOCK - 1];
-  ok = ok && integrate_step(&par, prob, &p, dt) == 0;
+  mark_region(&p);
+  ok = ok && integrate_step(&par, prob, &p, dt) == 0 &&
+       region_ran(&p) == (cause != STAYS_WIDE);
   predict_all(&q, dt);
   q.x_in_order = 0;
   ok = ok && derivs(&par, prob, &q, FORCE_STORE_ALL) == 0;
@@ -220,7 +244,7 @@ int main(void) {
   const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
   for (int threads = 2; threads <= 3; threads++) {
     sim_set_threads(threads);
-    /* 1-4 blocks: shares of fewer blocks than two sets of edge blocks */
+    /* 1-4 blocks: shares of at most two sets of edge blocks */
     const int firsts[] = {1, 2, 3, 4, 5, nblocks / 3 + 1, nblocks - threads};
     char name[160];
     for (int k = 0; k < (int)(sizeof firsts / sizeof firsts[0]); k++) {
@@ -239,12 +263,14 @@ int main(void) {
              firsts[5]);
     check_true(&t, name, same_as_even(threads, firsts[5], 0, 1, 1));
   }
-  for (int threads = 1; threads <= 3; threads++) {
-    char name[128];
-    snprintf(name, sizeof name, "%d thread(s), a gather width over a block: "
-             "v and u are (6) of the final a and du/dt", threads);
-    check_true(&t, name, corrector_of_final_rates(threads));
-  }
+  for (int threads = 1; threads <= 3; threads++)
+    for (int widen = 0; widen <= 1; widen++) {
+      char name[160];
+      snprintf(name, sizeof name, "%d thread(s), a gather width over a block "
+               "(%s): v and u are (6) of the final a and du/dt", threads,
+               widen ? "the sweep abandoned" : "the region not tried");
+      check_true(&t, name, corrector_of_final_rates(threads, widen));
+    }
   const char *const causes[NCAUSES] = {
       "the sweep abandoned for a stencil wider than a block",
       "the region not tried, the last step's stencils that wide",

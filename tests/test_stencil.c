@@ -33,7 +33,8 @@ static int covers(const double *x, int start, int end, const double *hinv,
 /* stencil_half_width_within of block [start, start + STENCIL_BLOCK), whose
  * width is want, for a bound below, at and above it, from guesses below
  * and above: want or max_width + 1, also with every x farther than
- * max_width + 1 from the block made NaN (it must not read them). */
+ * max_width + 1 from the block moved onto the block's end beside it (a
+ * read of one would shrink a room, and change the answer). */
 static int within_agrees(const double *x, const double *hinv, int start,
                          int want) {
   static double poisoned[N];
@@ -43,8 +44,9 @@ static int within_agrees(const double *x, const double *hinv, int start,
     if (max_width < 0)
       continue;
     for (int i = 0; i < N; i++)
-      poisoned[i] =
-          i < start - max_width - 1 || i > end + max_width ? NAN : x[i];
+      poisoned[i] = i < start - max_width - 1 ? x[start]
+                    : i > end + max_width     ? x[end - 1]
+                                              : x[i];
     const int expect = want <= max_width ? want : max_width + 1;
     for (int guess = 0; guess <= want + 10; guess += 5)
       ok &= stencil_half_width_within(poisoned, N, start, end, hinv + start,
