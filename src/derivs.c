@@ -95,8 +95,8 @@ int derivs_share(const struct params *par, struct particles *p,
   assert(!sweep || !sweep->ahead || sweep->max_width < STENCIL_BLOCK);
   int start, end;
   shares_of(s, p->n, parallel_thread(), parallel_threads(), &start, &end);
-  const int first = start / STENCIL_BLOCK; /* [first, stop): none if empty */
-  const int stop = end > start ? stencil_blocks(end) : first;
+  int first, stop;
+  stencil_blocks_of_range(start, end, &first, &stop);
   int abandoned = 0;
   if (stop > first)
     abandoned |= sweep_density(par, p, first, sweep) != 0;

@@ -529,8 +529,8 @@ static int step_by_shares(const struct params *par, struct particles *p,
     const int thread = parallel_thread(), threads = parallel_threads();
     int start, end;
     shares_of(cut, n, thread, threads, &start, &end);
-    const int first = start / STENCIL_BLOCK;
-    const int stop = end > start ? stencil_blocks(end) : first;
+    int first, stop;
+    stencil_blocks_of_range(start, end, &first, &stop);
     struct share_predictor predictor = {
         .p = p,          .dt = dt,       .evolve_u = evolves_u(par),
         .evolve_alpha = evolves_alpha(par),

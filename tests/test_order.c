@@ -122,7 +122,8 @@ static void crossings_on(struct check_tally *t, int path, int threads,
   for (int s = 0; s < threads; s++) { /* where the edge blocks end */
     int start, end;
     parallel_share_of(n, STENCIL_BLOCK, s, threads, &start, &end);
-    const int first = start / STENCIL_BLOCK, stop = stencil_blocks(end);
+    int first, stop;
+    stencil_blocks_of_range(start, end, &first, &stop);
     const int seams[] = {first + DERIVS_SWEEP_EDGE, stop - DERIVS_SWEEP_EDGE};
     for (int k = 0; k < 2; k++) {
       snprintf(name, sizeof name, "%s, %d thread(s): a crossing where share "

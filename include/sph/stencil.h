@@ -29,6 +29,14 @@ static inline int stencil_block_stop(int n, int b) {
   return stop < n ? stop : n;
 }
 
+/* The blocks [*first, *stop) of particles [start, end), start a multiple
+ * of STENCIL_BLOCK (a thread's share): none if the range is empty. */
+static inline void stencil_blocks_of_range(int start, int end, int *first,
+                                           int *stop) {
+  *first = start / STENCIL_BLOCK;
+  *stop = end > start ? stencil_blocks(end) : *first;
+}
+
 /* room[i - start] = min(|x_i - x_{i-K-1}|, |x_i - x_{i+K+1}|) for i in
  * [start, end), HUGE_VAL for a side with no particle (x sorted, n of
  * them). */
