@@ -215,19 +215,71 @@ static int share_start(const struct shares *cut, int n, int t, int team) {
   return start;
 }
 
-/* The predictor of a thread's share [start, end), chunk by chunk, with
- * the check of the order of x in each chunk (and across chunks) while it
- * is in cache. Returns nonzero if a pair of [start, end) is out of order. */
-static int predict_share(struct particles *p, double dt, int evolve_u,
-                         int evolve_alpha, int start, int end) {
-  int disorder = 0;
-  for (int c = start; c < end; c += PARTICLES_ORDER_CHUNK) {
-    const int stop =
-        end - c > PARTICLES_ORDER_CHUNK ? c + PARTICLES_ORDER_CHUNK : end;
-    predict_range(p, dt, evolve_u, evolve_alpha, c, stop);
-    disorder |= particles_out_of_order(p, c > start ? c - 1 : c, stop);
+/* The predictor of a thread's share of blocks [first, stop) as its sweep
+ * needs it: the share's DERIVS_SWEEP_EDGE first and last blocks before
+ * the sweep (other shares' density reads them), then each other block
+ * just before the density of the block before it (derivs_sweep's ahead),
+ * so that the sweep reads x, v and u from cache. The order of x is
+ * checked as each block is moved: within it, and with the block before it
+ * (and the one after it, if already moved). Blocks [first, next) and
+ * [last, stop) are done. */
+struct share_predictor {
+  struct particles *p;
+  double dt;
+  int evolve_u, evolve_alpha;
+  int first, stop, next, last;
+  int disorder;        /* the thread's blocks are out of order */
+  int *team_abandoned; /* some thread of the team abandoned its sweep */
+};
+
+/* The first particle of block b, or n past the last block. */
+static int block_start(const struct particles *p, int b) {
+  return b * STENCIL_BLOCK < p->n ? b * STENCIL_BLOCK : p->n;
+}
+
+/* Blocks [from, to) of the share, with the order checked within them and
+ * with the blocks beside them that are done. */
+static void predict_blocks(struct share_predictor *a, int from, int to) {
+  struct particles *const p = a->p;
+  const int start = block_start(p, from), end = block_start(p, to);
+  if (end <= start)
+    return;
+  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
+  const int done_before = from > a->first && from <= a->next;
+  const int done_after = to < a->stop && to >= a->last;
+  a->disorder |= particles_out_of_order(p, done_before ? start - 1 : start,
+                                        done_after ? end + 1 : end);
+}
+
+static void predict_edges(struct share_predictor *a) {
+  const int edge = DERIVS_SWEEP_EDGE;
+  const int head = a->first + edge < a->stop ? a->first + edge : a->stop;
+  const int tail = a->stop - edge > head ? a->stop - edge : head;
+  predict_blocks(a, a->first, head);
+  a->next = head;
+  predict_blocks(a, tail, a->stop);
+  a->last = tail;
+}
+
+/* Blocks up to c (derivs_sweep's ahead): nonzero if x is out of order in
+ * the thread's blocks, or another thread has abandoned its sweep. */
+static int predict_up_to(void *ctx, int c) {
+  struct share_predictor *a = ctx;
+  while (a->next <= c && a->next < a->last) {
+    predict_blocks(a, a->next, a->next + 1);
+    a->next++;
   }
-  return disorder;
+  int team_abandoned;
+#pragma omp atomic read
+  team_abandoned = *a->team_abandoned;
+  return a->disorder || team_abandoned;
+}
+
+/* The rest of the share, block by block (when the sweep is abandoned, or
+ * when there is none: integrate_predict). */
+static void predict_rest(struct share_predictor *a) {
+  for (; a->next < a->last; a->next++)
+    predict_blocks(a, a->next, a->next + 1);
 }
 
 /* Nonzero if a pair of particles across two of the team's shares is out
@@ -243,20 +295,27 @@ static int shares_out_of_order(const struct particles *p,
   return disorder;
 }
 
-/* The predictor over all particles, each thread its share (parallel.h),
- * with the check of the order of x (particles_sort then need not read x
- * again). Returns 1 if x is in order. */
+/* The predictor over all particles, each thread its share (parallel.h)
+ * block by block, with the check of the order of x (particles_sort then
+ * need not read x again). Returns 1 if x is in order. */
 static int integrate_predict(struct particles *p, double dt, int evolve_u,
                              int evolve_alpha) {
   const int n = p->n;
   int disorder = 0, team = 1;
 #pragma omp parallel reduction(| : disorder) if (n >= PARALLEL_MIN_PARTICLES)
   {
-    int start, end;
+    int start, end, first, stop, none = 0;
     parallel_share(n, STENCIL_BLOCK, &start, &end);
+    stencil_blocks_of_range(start, end, &first, &stop);
     if (parallel_thread() == 0)
       team = parallel_threads();
-    disorder |= predict_share(p, dt, evolve_u, evolve_alpha, start, end);
+    struct share_predictor predictor = {
+        .p = p,          .dt = dt,       .evolve_u = evolve_u,
+        .evolve_alpha = evolve_alpha,
+        .first = first,  .stop = stop,   .next = first,
+        .last = stop,    .disorder = 0,  .team_abandoned = &none};
+    predict_rest(&predictor);
+    disorder |= predictor.disorder;
   }
   return !(disorder || shares_out_of_order(p, NULL, team));
 }
@@ -399,72 +458,6 @@ static void finish_swept(void *ctx, int b) {
  * whose density is done when the sweep comes to it; no pair loop is left
  * out either (derivs_share_end). */
 enum { SWEEP_MAX_WIDTH = STENCIL_BLOCK - 1 };
-
-/* The predictor of a thread's share of blocks [first, stop) as its sweep
- * needs it: the share's DERIVS_SWEEP_EDGE first and last blocks before
- * the sweep (other shares' density reads them), then each other block
- * just before the density of the block before it (derivs_sweep's ahead),
- * so that the sweep reads x, v and u from cache. The order of x is
- * checked as each block is moved: within it, and with the block before it
- * (and the one after it, if already moved). Blocks [first, next) and
- * [last, stop) are done. */
-struct share_predictor {
-  struct particles *p;
-  double dt;
-  int evolve_u, evolve_alpha;
-  int first, stop, next, last;
-  int disorder;        /* the thread's blocks are out of order */
-  int *team_abandoned; /* some thread of the team abandoned its sweep */
-};
-
-/* The first particle of block b, or n past the last block. */
-static int block_start(const struct particles *p, int b) {
-  return b * STENCIL_BLOCK < p->n ? b * STENCIL_BLOCK : p->n;
-}
-
-/* Blocks [from, to) of the share, with the order checked within them and
- * with the blocks beside them that are done. */
-static void predict_blocks(struct share_predictor *a, int from, int to) {
-  struct particles *const p = a->p;
-  const int start = block_start(p, from), end = block_start(p, to);
-  if (end <= start)
-    return;
-  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
-  const int done_before = from > a->first && from <= a->next;
-  const int done_after = to < a->stop && to >= a->last;
-  a->disorder |= particles_out_of_order(p, done_before ? start - 1 : start,
-                                        done_after ? end + 1 : end);
-}
-
-static void predict_edges(struct share_predictor *a) {
-  const int edge = DERIVS_SWEEP_EDGE;
-  const int head = a->first + edge < a->stop ? a->first + edge : a->stop;
-  const int tail = a->stop - edge > head ? a->stop - edge : head;
-  predict_blocks(a, a->first, head);
-  a->next = head;
-  predict_blocks(a, tail, a->stop);
-  a->last = tail;
-}
-
-/* Blocks up to c (derivs_sweep's ahead): nonzero if x is out of order in
- * the thread's blocks, or another thread has abandoned its sweep. */
-static int predict_up_to(void *ctx, int c) {
-  struct share_predictor *a = ctx;
-  while (a->next <= c && a->next < a->last) {
-    predict_blocks(a, a->next, a->next + 1);
-    a->next++;
-  }
-  int team_abandoned;
-#pragma omp atomic read
-  team_abandoned = *a->team_abandoned;
-  return a->disorder || team_abandoned;
-}
-
-/* The rest of the share, when the sweep is abandoned. */
-static void predict_rest(struct share_predictor *a) {
-  predict_blocks(a, a->next, a->last);
-  a->next = a->last;
-}
 
 /* A thread's share [start, end) of derivs (5) in the step's one region,
  * with the predictor one block ahead and the end of the step (6) as each

@@ -1,7 +1,8 @@
 /* The predictor's check of the order of x (integrate.c: each thread its
- * share of the particles, in chunks of PARTICLES_ORDER_CHUNK from the
- * share's start; in the step's one region, block by block as the sweep
- * needs them, the edge blocks of each share first) and the sort it lets
+ * share of the particles, block by block; in the step's one region as the
+ * sweep needs them, the edge blocks of each share first; the chunks of
+ * PARTICLES_ORDER_CHUNK below, the sort's, begin on block boundaries too)
+ * and the sort it lets
  * particles_sort skip: a particle pushed past its right-hand neighbour,
  * inside a chunk, across a chunk boundary, where a share's edge blocks
  * meet its other blocks, and across the boundary of two threads' shares,

@@ -96,8 +96,8 @@ void particles_copy(struct particles *p, int dst, int src);
 int particles_sort(struct particles *p);
 
 /* 1 if x[i] < x[i - 1] for some i in (start, end): the order check of a
- * range (pairs within it only). The scans of all of x (particles_sort's,
- * and the predictor's as it moves them) take chunks of this many. */
+ * range (pairs within it only). particles_sort's scan of all of x takes
+ * chunks of this many (the predictor's checks go by stencil blocks). */
 enum { PARTICLES_ORDER_CHUNK = 4096 };
 int particles_out_of_order(const struct particles *p, int start, int end);
 
