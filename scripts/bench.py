@@ -13,8 +13,13 @@ made under each OpenMP wait policy asked for: "default" (OMP_WAIT_POLICY
 unset: the runtime spins a while, then sleeps), "passive" (a waiting
 thread sleeps at once) or "active" (it spins).
 
+With --clock-probe PROGRAM (make bench gives build/clock_probe_scalar,
+scripts/clock_probe.c) each round starts with the time of one dependent FP
+add: the core's clock, which the host lowers when it is loaded, recorded
+beside the times so that a run shows the state of the host it ran in.
+
   bench.py [--sizes 1e3 1e4 ...] [--repeats 7] [--policies default passive]
-           [--out runs/bench]
+           [--clock-probe PROGRAM] [--out runs/bench]
 """
 from __future__ import annotations
 
@@ -68,16 +73,31 @@ def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict
             "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in n_runs)}
 
 
-def measure(sizes: list[int], repeats: int, outdir: Path,
-            policies: list[str]) -> tuple[list[dict], list[dict]]:
+def clock_ns_per_add(probe: Path) -> float:
+    """The probe's ns per dependent FP add (its first line: "scalar: 1.054 ns
+    per dependent add: ...")."""
+    out = subprocess.run([str(probe)], check=True, capture_output=True, text=True,
+                         timeout=60).stdout
+    words = out.split()
+    if len(words) < 3 or words[2] != "ns":
+        raise RuntimeError(f"{probe}: unexpected output {out!r}")
+    return float(words[1])
+
+
+def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
+            probe: Path | None = None) -> tuple[list[dict], list[dict], list[float]]:
     """repeats rounds, each over every size in turn: a 1-thread run, then a
     2-thread run under each policy. A slow spell of the machine (they last
     seconds to minutes here) then falls on a few rounds of every size,
     not on all the runs of one. Returns the summaries (per size, 1 thread
     first) and per size and policy the speed-up of each 2-thread run
-    against the 1-thread run of its round."""
+    against the 1-thread run of its round, and the clock probe's ns per add
+    at the start of each round (none without a probe)."""
     runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
+    clock = []
     for k in range(repeats):
+        if probe is not None:
+            clock.append(clock_ns_per_add(probe))
         for n in sizes:
             runs[n]["one"].append(run_once(n, 1, steps_for(n), outdir, "default"))
             for policy in policies:
@@ -94,7 +114,7 @@ def measure(sizes: list[int], repeats: int, outdir: Path,
                       for a, b in zip(one, two)]
             speedups.append({"n": one[0]["n"], "policy": policy,
                              "median_of_pairs": statistics.median(ratios), "pairs": ratios})
-    return summaries, speedups
+    return summaries, speedups, clock
 
 
 def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
@@ -123,7 +143,7 @@ def label_of(r: dict) -> str:
     return f"{r['threads']} threads, {r['policy']} wait policy"
 
 
-def plot(results: list[dict], out: Path, machine: str) -> None:
+def plot(results: list[dict], out: Path, machine: str, clock: list[float]) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     curves = sorted({(r["threads"], r["policy"]) for r in results},
                     key=lambda c: (c[0], c[1] != "default", c[1]))
@@ -145,7 +165,9 @@ def plot(results: list[dict], out: Path, machine: str) -> None:
     ax.set_ylabel("ns per particle per step (median)")
     ax.set_title("sph1d: cost of a full step, Sod shock tube\n"
                  f"{machine}, {os.cpu_count()} CPUs; medians of "
-                 f"{len(results[0]['ns_all'])} rounds", fontsize=10)
+                 f"{len(results[0]['ns_all'])} rounds"
+                 + (f"; FP add {statistics.median(clock):.2f} ns (clock probe)" if clock else ""),
+                 fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     save_figure(fig, out / "bench")
@@ -179,6 +201,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--policies", nargs="+", default=["default", "passive"],
                         choices=["default", "passive", "active"],
                         help="OpenMP wait policies of the 2-thread runs")
+    parser.add_argument("--clock-probe", type=Path, default=None,
+                        help="program printing ns per dependent FP add "
+                             "(scripts/clock_probe.c), run before each round")
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     if args.repeats < 1:
@@ -187,7 +212,10 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
     sizes = list(dict.fromkeys(int(s) for s in args.sizes))
-    results, speedups = measure(sizes, args.repeats, scratch, policies)
+    if args.clock_probe is not None and not os.access(args.clock_probe, os.X_OK):
+        parser.error(f"--clock-probe {args.clock_probe}: not an executable file")
+    results, speedups, clock = measure(sizes, args.repeats, scratch, policies,
+                                       args.clock_probe)
     for r in results:
         print(f"N = {r['n']:>9d}, {label_of(r)}: {r['ns_per_particle_step']:8.1f} "
               f"ns/particle/step (median of {args.repeats}: "
@@ -197,16 +225,21 @@ def main(argv: list[str] | None = None) -> int:
               f"{', '.join(f'{x:.2f}' for x in s['pairs'])}")
     write = snapshot_cost(int(1e6), args.repeats, scratch)
     summary = {"policies": policies, "results": results, "speedups": speedups,
-               "snapshot_1e6": write,
+               "snapshot_1e6": write, "clock_ns_per_add": clock,
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
-    plot(results, args.out, summary["cpu"])
+    plot(results, args.out, summary["cpu"], clock)
     print(table(results, speedups, policies))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
           f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
           f"medians of {args.repeats}: writes "
           f"{', '.join(f'{x:.3f}' for x in write['write_seconds_all'])} s)")
+    if clock:
+        print(f"clock probe at the start of each round: "
+              f"{', '.join(f'{x:.3f}' for x in clock)} ns per dependent FP add "
+              f"(median {statistics.median(clock):.3f}; the clock in GHz is the "
+              f"add's latency in cycles over this)")
     print(f"wrote {args.out / 'bench.json'} and {args.out / 'bench.png'}")
     return 0
 
