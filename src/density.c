@@ -46,6 +46,9 @@ struct density_block {
    * in the other iterations. */
   double *h_kept, *hinv_kept;
   int kept_from, kept_to;
+  /* 1: the interior loop tries the kernel's far form at the offsets |k|
+   * >= STENCIL_FAR_OFFSET (p->density_far, from the block's last sums) */
+  int far;
 };
 
 /* |x_i - x_{i+k}| for x sorted: one subtraction, in the order that makes
@@ -97,11 +100,15 @@ KERNEL_INLINE void density_keep(const double *restrict hinv,
 /* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
  * one loop vectorised across particles (with K a constant, the stencil
  * unrolls), as density_stencil with the distances from the gaps: x_i -
- * x_{i-k} is the gap of i - k, the same subtraction. With keep, also the
- * h kept of the same particles (density_keep). */
-KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
-                                    struct density_block *blk, int from,
-                                    int to, int K, int keep) {
+ * x_{i-k} is the gap of i - k, the same subtraction. f_far is used at the
+ * offsets |k| >= STENCIL_FAR_OFFSET: the sums are those of f if every q
+ * there is at least 1 (kernel.h). Returns the least of those q (HUGE_VAL
+ * if none). With keep, also the h kept of the same particles
+ * (density_keep). */
+KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
+                                   const struct particles *p,
+                                   struct density_block *blk, int from,
+                                   int to, int K, int keep) {
   density_measure_gaps(p, blk, from, to, K);
   const double *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
@@ -109,14 +116,25 @@ KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
   double *restrict h_kept = blk->h_kept, *restrict hinv_kept = blk->hinv_kept;
   double(*restrict gap)[DENSITY_GAPS] = blk->gap; /* read only */
   const int s = blk->start, offset = K - s;
-#pragma omp simd
+  double q_far = HUGE_VAL; /* the least q of the offsets given f_far */
+#pragma omp simd reduction(min : q_far)
   for (int i = from; i < to; i++) {
     double total = 0.0;
 #pragma GCC unroll 16
     for (int k = -K; k <= K; k++) {
+      if (k == 0) {
+        total += m[i] * f(0.0);
+        continue;
+      }
       const double r =
           k < 0 ? gap[-k - 1][i + k + offset] : gap[k - 1][i + offset];
-      total += k == 0 ? m[i] * f(0.0) : m[i + k] * f(r * hinv[i - s]);
+      const double q = r * hinv[i - s];
+      if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
+        q_far = q < q_far ? q : q_far;
+        total += m[i + k] * f_far(q);
+      } else {
+        total += m[i + k] * f(q);
+      }
     }
     sum[i - s] = total;
     if (keep)
@@ -126,17 +144,30 @@ KERNEL_INLINE void density_interior(kernel_shape f, const struct particles *p,
     blk->kept_from = from - s;
     blk->kept_to = to - s;
   }
+  return q_far;
 }
 
 /* density_interior, with the h kept when the block asks for it. */
-KERNEL_INLINE void density_interior_of(kernel_shape f,
+KERNEL_INLINE double density_interior_kept(kernel_shape f, kernel_shape f_far,
+                                           const struct particles *p,
+                                           struct density_block *blk,
+                                           int from, int to, int K) {
+  return blk->h_kept ? density_interior(f, f_far, p, blk, from, to, K, 1)
+                     : density_interior(f, f_far, p, blk, from, to, K, 0);
+}
+
+/* The interior sums with the far form where the block's last sums found
+ * q >= 1 at the far offsets and these do too; else (done again) with f
+ * at every offset. Either way the sums of f, and blk->far says whether q
+ * was at least 1 there this time. */
+KERNEL_INLINE void density_interior_of(kernel_shape f, kernel_shape f_far,
                                        const struct particles *p,
                                        struct density_block *blk, int from,
                                        int to, int K) {
-  if (blk->h_kept)
-    density_interior(f, p, blk, from, to, K, 1);
-  else
-    density_interior(f, p, blk, from, to, K, 0);
+  if (blk->far &&
+      density_interior_kept(f, f_far, p, blk, from, to, K) >= 1.0)
+    return;
+  blk->far = density_interior_kept(f, f, p, blk, from, to, K) >= 1.0;
 }
 
 /* Particles [lo, hi) of the block one by one: each summed over its own
@@ -161,7 +192,8 @@ KERNEL_INLINE void density_cut(kernel_shape f, const struct particles *p,
 }
 
 /* The sums (1) of the block's particles over their stencils. */
-KERNEL_INLINE void density_offsets(kernel_shape f, const struct particles *p,
+KERNEL_INLINE void density_offsets(kernel_shape f, kernel_shape f_far,
+                                   const struct particles *p,
                                    struct density_block *blk) {
   const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
   const int from = s > K ? s : K, to = e < n - K ? e : n - K;
@@ -173,16 +205,16 @@ KERNEL_INLINE void density_offsets(kernel_shape f, const struct particles *p,
   density_cut(f, p, blk, to, e);
   switch (K) { /* the common widths as constants */
   case 1:
-    density_interior_of(f, p, blk, from, to, 1);
+    density_interior_of(f, f_far, p, blk, from, to, 1);
     break;
   case 2:
-    density_interior_of(f, p, blk, from, to, 2);
+    density_interior_of(f, f_far, p, blk, from, to, 2);
     break;
   case 3:
-    density_interior_of(f, p, blk, from, to, 3);
+    density_interior_of(f, f_far, p, blk, from, to, 3);
     break;
   case 4:
-    density_interior_of(f, p, blk, from, to, 4);
+    density_interior_of(f, f_far, p, blk, from, to, 4);
     break;
   default: /* wide stencils: particle by particle */
     density_cut(f, p, blk, from, to);
@@ -207,9 +239,10 @@ KERNEL_INLINE void density_ghosts(kernel_shape f, const struct particles *p,
   }
 }
 
-KERNEL_INLINE void density_of_kernel(kernel_shape f, const struct particles *p,
+KERNEL_INLINE void density_of_kernel(kernel_shape f, kernel_shape f_far,
+                                     const struct particles *p,
                                      struct density_block *blk) {
-  density_offsets(f, p, blk);
+  density_offsets(f, f_far, p, blk);
   if (p->nghost > 0)
     density_ghosts(f, p, blk);
 }
@@ -219,16 +252,16 @@ KERNEL_INLINE void density_of_kernel(kernel_shape f, const struct particles *p,
 static void density_of(const struct particles *p, struct density_block *blk) {
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    density_of_kernel(kernel_quintic_f, p, blk);
+    density_of_kernel(kernel_quintic_f, kernel_quintic_f_far, p, blk);
     break;
   case KERNEL_WENDLAND_C2:
-    density_of_kernel(kernel_wc2_f, p, blk);
+    density_of_kernel(kernel_wc2_f, kernel_wc2_f, p, blk);
     break;
   case KERNEL_WENDLAND_C4:
-    density_of_kernel(kernel_wc4_f, p, blk);
+    density_of_kernel(kernel_wc4_f, kernel_wc4_f, p, blk);
     break;
   default:
-    density_of_kernel(kernel_cubic_f, p, blk);
+    density_of_kernel(kernel_cubic_f, kernel_cubic_f_far, p, blk);
   }
 }
 
@@ -332,6 +365,7 @@ static int density_block_compute(const struct params *par, double hfac,
   blk.glo = blk.ghi = p->n;
   blk.gap_width = 0;
   blk.max_width = from.max_width;
+  blk.far = p->density_far[b];
   density_set_width(p, &blk, p->gather_width[b] < blk.max_width
                                  ? p->gather_width[b]
                                  : blk.max_width);
@@ -388,6 +422,7 @@ static int density_block_compute(const struct params *par, double hfac,
   if (kept_width > blk.max_width)
     return -1;
   p->gather_width[b] = kept_width;
+  p->density_far[b] = blk.far;
   if (finish)
     finish(par, p, blk.start, blk.end);
   return 0;

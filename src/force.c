@@ -76,6 +76,7 @@ struct pair_terms {
   double dudt; /* eq. (10) */
   double divv; /* m_b v_ab . grad_a W_ab(h_a) */
   double mu;   /* v_ab . r_hat if approaching and interacting, else 0 */
+  double q;    /* min(q_i, q_j), not summed */
 };
 
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
@@ -110,6 +111,7 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   t.dudt = j->m * term_i * vdotr * dwi; /* (10) */
   t.divv = j->m * vdotr * dwi;
   t.mu = qmin < c->support ? mu : 0.0;
+  t.q = qmin;
   return t;
 }
 
@@ -133,13 +135,16 @@ struct force_block {
   double dudt[STENCIL_BLOCK];
   double divv[STENCIL_BLOCK];
   double mu[STENCIL_BLOCK];
+  /* 1: the interior loop tries the kernel's far form at the offsets |k|
+   * >= STENCIL_FAR_OFFSET (p->pair_far, from the block's last pair loop) */
+  int far;
 };
 
 /* Particle b's sums in the block, and back. */
 KERNEL_INLINE struct pair_terms force_block_get(const struct force_block *blk,
                                                 int b) {
   const struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
-                                 blk->mu[b]};
+                                 blk->mu[b], 0.0};
   return sum;
 }
 
@@ -226,30 +231,40 @@ force_window_get(const struct force_arrays *a, const struct force_window *w,
  * the window: one loop vectorised across particles, the pairs (i, i + k)
  * for k = -K..K in order of increasing k (with K a constant, the stencil
  * unrolls). The self pair (r = 0, dW = 0, v_ab = 0) would add exactly
- * zero and is left out. */
-KERNEL_INLINE void force_interior(kernel_slope df,
-                                  const struct force_constants *c,
-                                  const struct force_arrays *arrays,
-                                  const struct force_window *w,
-                                  struct force_block *blk, int from, int to,
-                                  int K) {
+ * zero and is left out. df_far is used for the pairs |k| >=
+ * STENCIL_FAR_OFFSET: the sums are those of df if q_i and q_j of every
+ * such pair are at least 1 (kernel.h). Returns the least of those q
+ * (HUGE_VAL if none). */
+KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
+                                    const struct force_constants *c,
+                                    const struct force_arrays *arrays,
+                                    const struct force_window *w,
+                                    struct force_block *blk, int from, int to,
+                                    int K) {
   double *restrict a = blk->a, *restrict dudt = blk->dudt;
   double *restrict divv = blk->divv, *restrict mu = blk->mu;
   double *restrict cs = blk->cs, *restrict rhoinv = blk->rhoinv;
   double *restrict signal_cs = blk->signal_cs;
   const int s = blk->start;
-#pragma omp simd
+  double q_far = HUGE_VAL; /* the least q of the pairs given df_far */
+#pragma omp simd reduction(min : q_far)
   for (int i = from; i < to; i++) {
     const struct force_particle pi = force_window_get(arrays, w, i);
-    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0};
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0};
 #pragma GCC unroll 16
     for (int k = -K; k <= K; k++) {
       if (k == 0)
         continue;
       const struct force_particle pj = force_window_get(arrays, w, i + k);
       const double rhat = k < 0 ? 1.0 : -1.0; /* i + k lies to the left */
-      const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
-      pair_terms_add(&sum, &t);
+      if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
+        const struct pair_terms t = force_pair(df_far, c, &pi, &pj, rhat);
+        q_far = t.q < q_far ? t.q : q_far;
+        pair_terms_add(&sum, &t);
+      } else {
+        const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
+        pair_terms_add(&sum, &t);
+      }
     }
     a[i - s] = sum.a;
     dudt[i - s] = sum.dudt;
@@ -259,6 +274,7 @@ KERNEL_INLINE void force_interior(kernel_slope df,
     signal_cs[i - s] = pi.signal_cs;
     rhoinv[i - s] = 2.0 * pi.half_rhoinv; /* 1/rho: 2 (1/2 rho) is exact */
   }
+  return q_far;
 }
 
 /* Sets the sums of particles [lo, hi) of the block one by one: the pair
@@ -273,7 +289,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
   const int n = p->n;
   for (int i = lo; i < hi; i++) {
     const struct force_particle pi = force_particle_of(c, &arrays, i);
-    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0};
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0};
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
       /* q as force_pair computes it (keep the two the same: the skipped
@@ -294,8 +310,12 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
   }
 }
 
-/* The interior particles of width K, through the window. */
-KERNEL_INLINE void force_window_pairs(kernel_slope df,
+/* The interior particles of width K, through the window: with the far
+ * form where the block's last pair loop found q >= 1 at the far offsets
+ * and this one does too; else (done again) with df at every offset.
+ * Either way the sums of df, and blk->far says whether q was at least 1
+ * there this time. */
+KERNEL_INLINE void force_window_pairs(kernel_slope df, kernel_slope df_far,
                                       const struct force_constants *c,
                                       const struct particles *p,
                                       struct force_block *blk, int from,
@@ -303,11 +323,14 @@ KERNEL_INLINE void force_window_pairs(kernel_slope df,
   const struct force_arrays arrays = force_arrays_of(p);
   struct force_window w;
   force_window_fill(c, &arrays, from - K, to - from + 2 * K, &w);
-  force_interior(df, c, &arrays, &w, blk, from, to, K);
+  if (blk->far &&
+      force_interior(df, df_far, c, &arrays, &w, blk, from, to, K) >= 1.0)
+    return;
+  blk->far = force_interior(df, df, c, &arrays, &w, blk, from, to, K) >= 1.0;
 }
 
 /* The real pairs (i, i + k), k = -K..K, of the block's particles. */
-KERNEL_INLINE void force_offsets(kernel_slope df,
+KERNEL_INLINE void force_offsets(kernel_slope df, kernel_slope df_far,
                                  const struct force_constants *c,
                                  const struct particles *p, int K,
                                  struct force_block *blk) {
@@ -321,16 +344,16 @@ KERNEL_INLINE void force_offsets(kernel_slope df,
   force_cut(df, c, p, K, blk, to, e);
   switch (K) { /* the common widths as constants */
   case 1:
-    force_window_pairs(df, c, p, blk, from, to, 1);
+    force_window_pairs(df, df_far, c, p, blk, from, to, 1);
     break;
   case 2:
-    force_window_pairs(df, c, p, blk, from, to, 2);
+    force_window_pairs(df, df_far, c, p, blk, from, to, 2);
     break;
   case 3:
-    force_window_pairs(df, c, p, blk, from, to, 3);
+    force_window_pairs(df, df_far, c, p, blk, from, to, 3);
     break;
   case 4:
-    force_window_pairs(df, c, p, blk, from, to, 4);
+    force_window_pairs(df, df_far, c, p, blk, from, to, 4);
     break;
   default: /* wide stencils: particle by particle */
     force_cut(df, c, p, K, blk, from, to);
@@ -361,11 +384,11 @@ KERNEL_INLINE void force_ghosts(kernel_slope df,
   }
 }
 
-KERNEL_INLINE void force_of_kernel(kernel_slope df,
+KERNEL_INLINE void force_of_kernel(kernel_slope df, kernel_slope df_far,
                                    const struct force_constants *c,
                                    const struct particles *p, int K,
                                    struct force_block *blk) {
-  force_offsets(df, c, p, K, blk);
+  force_offsets(df, df_far, c, p, K, blk);
   if (p->nghost > 0)
     force_ghosts(df, c, p, blk);
 }
@@ -383,16 +406,16 @@ static void force_of(const struct params *par, const struct particles *p,
                                     par->alpha};
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    force_of_kernel(kernel_quintic_df, &c, p, K, blk);
+    force_of_kernel(kernel_quintic_df, kernel_quintic_df_far, &c, p, K, blk);
     break;
   case KERNEL_WENDLAND_C2:
-    force_of_kernel(kernel_wc2_df, &c, p, K, blk);
+    force_of_kernel(kernel_wc2_df, kernel_wc2_df, &c, p, K, blk);
     break;
   case KERNEL_WENDLAND_C4:
-    force_of_kernel(kernel_wc4_df, &c, p, K, blk);
+    force_of_kernel(kernel_wc4_df, kernel_wc4_df, &c, p, K, blk);
     break;
   default:
-    force_of_kernel(kernel_cubic_df, &c, p, K, blk);
+    force_of_kernel(kernel_cubic_df, kernel_cubic_df_far, &c, p, K, blk);
   }
 }
 
@@ -475,7 +498,9 @@ static void force_block_compute(const struct params *par, struct particles *p,
   struct force_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = stencil_block_stop(p->n, b);
+  blk.far = p->pair_far[b];
   force_of(par, p, p->pair_width[b], &blk);
+  p->pair_far[b] = blk.far;
   if (par->alphau > 0.0 && par->eos == EOS_ADIABATIC)
     conduction_block(par, p, p->pair_width[b], &blk);
   force_block_store(par, p, &blk, store_all);

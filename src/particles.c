@@ -32,6 +32,14 @@ static const size_t SCRATCH_FIELDS[] = {
     offsetof(struct particles, alpha_new),
     offsetof(struct particles, rho_last),
 };
+/* The per-block int arrays (particles.h), one int per stencil block. */
+static const size_t BLOCK_FIELDS[] = {
+    offsetof(struct particles, gather_width),
+    offsetof(struct particles, pair_width),
+    offsetof(struct particles, state_healthy),
+    offsetof(struct particles, density_far),
+    offsetof(struct particles, pair_far),
+};
 static const size_t INT_FIELDS[] = {
     offsetof(struct particles, type),
     offsetof(struct particles, id),
@@ -40,7 +48,8 @@ static const size_t INT_FIELDS[] = {
 enum {
   NDOUBLE = sizeof DOUBLE_FIELDS / sizeof DOUBLE_FIELDS[0],
   NSCRATCH = sizeof SCRATCH_FIELDS / sizeof SCRATCH_FIELDS[0],
-  NINT = sizeof INT_FIELDS / sizeof INT_FIELDS[0]
+  NINT = sizeof INT_FIELDS / sizeof INT_FIELDS[0],
+  NBLOCKFIELDS = sizeof BLOCK_FIELDS / sizeof BLOCK_FIELDS[0]
 };
 
 static double **double_field(struct particles *p, int k) {
@@ -51,6 +60,9 @@ static double **scratch_field(struct particles *p, int k) {
 }
 static int **int_field(struct particles *p, int k) {
   return (int **)((char *)p + INT_FIELDS[k]);
+}
+static int **block_field(struct particles *p, int k) {
+  return (int **)((char *)p + BLOCK_FIELDS[k]);
 }
 
 int particles_alloc(struct particles *p, int capacity) {
@@ -65,9 +77,8 @@ int particles_alloc(struct particles *p, int capacity) {
   for (int k = 0; k < NINT; k++)
     ok &= (*int_field(p, k) = memory_zeroed(size, sizeof(int))) != NULL;
   const size_t nblocks = (size_t)stencil_blocks(capacity) + 1; /* never 0 */
-  ok &= (p->gather_width = calloc(nblocks, sizeof(int))) != NULL;
-  ok &= (p->pair_width = calloc(nblocks, sizeof(int))) != NULL;
-  ok &= (p->state_healthy = calloc(nblocks, sizeof(int))) != NULL;
+  for (int k = 0; k < NBLOCKFIELDS; k++)
+    ok &= (*block_field(p, k) = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->timestep_rates = calloc(nblocks, sizeof *p->timestep_rates)) !=
         NULL;
   const size_t ndiag = (size_t)capacity / DIAG_BLOCK + 1; /* never 0 */
@@ -93,12 +104,12 @@ void particles_free(struct particles *p) {
     memory_release(*int_field(p, k), size, sizeof(int));
     *int_field(p, k) = NULL;
   }
-  free(p->gather_width);
-  free(p->pair_width);
-  free(p->state_healthy);
+  for (int k = 0; k < NBLOCKFIELDS; k++) {
+    free(*block_field(p, k));
+    *block_field(p, k) = NULL;
+  }
   free(p->timestep_rates);
   free(p->block_sums);
-  p->gather_width = p->pair_width = p->state_healthy = NULL;
   p->timestep_rates = NULL;
   p->block_sums = NULL;
 }

@@ -7,6 +7,7 @@
 #include "sph/ghosts.h"
 #include "sph/kernel.h"
 #include "sph/neighbours.h"
+#include "sph/stencil.h"
 
 #include "check.h"
 #include "sim.h"
@@ -130,6 +131,54 @@ static void compare(struct check_tally *t, const char *label,
   check_close(t, name, err_du / scale_du, 0.0, 10 * tol);
 }
 
+/* 1 if every block's hint (particles.h) is far: the last sums tried the
+ * kernel's far form at |k| >= STENCIL_FAR_OFFSET. */
+static int all_far(const int *far, int n, int far_wanted) {
+  for (int b = 0; b < stencil_blocks(n); b++)
+    if (far[b] != far_wanted)
+      return 0;
+  return 1;
+}
+
+/* The kernel's far form (kernel.h). Particles on a lattice of spacing dx,
+ * with h = 1.2 dx (q = 1.67 at |k| = 2) and then h about 2.2 dx (q about
+ * 0.9 there; stencils of 4): the second sums start from the hints of the
+ * first, which try the far form, and must find that it does not hold and
+ * sum with the full form. Both against the brute force. */
+static void far_form(struct check_tally *t) {
+  struct params par;
+  struct particles p;
+  SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
+            "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
+            "xmax=0.5");
+  unsigned long long s = 777;
+  const double dx = (par.xmax - par.xmin) / p.n;
+  for (int i = 0; i < p.n; i++) {
+    p.x[i] = par.xmin + (i + 0.5) * dx;
+    p.m[i] = dx;
+    p.h[i] = 1.2 * dx;
+    p.v[i] = uniform(&s) - 0.5;
+    p.u[i] = 1.0 + uniform(&s);
+    p.type[i] = PARTICLE_GAS;
+  }
+  p.nghost = 0;
+  for (int b = 0; b < stencil_blocks(p.n); b++)
+    p.gather_width[b] = 0; /* not the set-up's, wide at its contact */
+  compare(t, "lattice, h = 1.2 dx", &par, &p, 0, 1, 1e-13);
+  check_true(t, "lattice, h = 1.2 dx: every block's density hint is far",
+             all_far(p.density_far, p.n, 1));
+  check_true(t, "lattice, h = 1.2 dx: every block's pair hint is far",
+             all_far(p.pair_far, p.n, 1));
+  for (int i = 0; i < p.n; i++)
+    p.h[i] = (2.15 + 0.1 * uniform(&s)) * dx;
+  compare(t, "lattice, h = 2.2 dx after 1.2 dx", &par, &p, 0, 1, 1e-13);
+  check_true(t, "lattice, h = 2.2 dx: no block's density hint is far",
+             all_far(p.density_far, p.n, 0));
+  check_true(t, "lattice, h = 2.2 dx: no block's pair hint is far",
+             all_far(p.pair_far, p.n, 0));
+  particles_free(&p);
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   struct params par;
@@ -170,5 +219,7 @@ int main(void) {
   scramble(&par, &p, 4242);
   compare(&t, "periodic, random, 20000", &par, &p, 1, 37, 1e-11);
   particles_free(&p);
+
+  far_form(&t);
   return check_summary(&t, "test_pairs");
 }

@@ -13,7 +13,16 @@
  *     C2: (1 - s)^3 (1 + 3s),            sigma = (5/4)/2,
  *     C4: (1 - s)^5 (1 + 5s + 8s^2),     sigma = (3/2)/2.
  * The pieces are written branch-free (a clamped t = max(R - q, 0)) so that
- * the pair loops vectorise. */
+ * the pair loops vectorise.
+ *
+ * Each kernel also has its "far" form, f and f' for q >= 1 only: the
+ * cubic's and the quintic's (1 - q) piece, whose clamp is exactly +0
+ * there, left out; the Wendland functions have no such piece and are
+ * their own far form. For q >= 1 the far form gives bit for bit what the
+ * full one gives: x - (+0) is x, (+0) - x is -x as 0.0 - x computes it,
+ * and x + (+0) is x for the quintic's x = A - B, which is never -0; the
+ * other operations are the same, in the same order. The pair loops use
+ * it for the offsets whose q is at least 1 (density.c, force.c). */
 #ifndef SPH_KERNEL_H
 #define SPH_KERNEL_H
 
@@ -59,6 +68,16 @@ static inline double kernel_cubic_df(double q) { /* -3/4 t2^2 + 3 t1^2 */
   return 3.0 * (t1 * t1) - 0.75 * (t2 * t2);
 }
 
+static inline double kernel_cubic_f_far(double q) { /* q >= 1 */
+  const double t2 = kernel_clamp(2.0 - q);
+  return 0.25 * t2 * (t2 * t2);
+}
+
+static inline double kernel_cubic_df_far(double q) { /* q >= 1 */
+  const double t2 = kernel_clamp(2.0 - q);
+  return 0.0 - 0.75 * (t2 * t2); /* 3 (+0)^2 - ...: not -(...), at t2 = 0 */
+}
+
 static inline double kernel_quintic_f(double q) {
   const double t3 = kernel_clamp(3.0 - q), t2 = kernel_clamp(2.0 - q),
                t1 = kernel_clamp(1.0 - q);
@@ -71,6 +90,18 @@ static inline double kernel_quintic_df(double q) {
                t1 = kernel_clamp(1.0 - q);
   const double t3_2 = t3 * t3, t2_2 = t2 * t2, t1_2 = t1 * t1;
   return -5.0 * t3_2 * t3_2 + 30.0 * t2_2 * t2_2 - 75.0 * t1_2 * t1_2;
+}
+
+static inline double kernel_quintic_f_far(double q) { /* q >= 1 */
+  const double t3 = kernel_clamp(3.0 - q), t2 = kernel_clamp(2.0 - q);
+  const double t3_2 = t3 * t3, t2_2 = t2 * t2;
+  return t3_2 * t3_2 * t3 - 6.0 * t2_2 * t2_2 * t2;
+}
+
+static inline double kernel_quintic_df_far(double q) { /* q >= 1 */
+  const double t3 = kernel_clamp(3.0 - q), t2 = kernel_clamp(2.0 - q);
+  const double t3_2 = t3 * t3, t2_2 = t2 * t2;
+  return -5.0 * t3_2 * t3_2 + 30.0 * t2_2 * t2_2;
 }
 
 static inline double kernel_wc2_f(double q) {

@@ -72,6 +72,12 @@ struct particles {
   /* Per block: 1 if its x, h and rho passed the fast health check
    * (derivs_state_healthy, done by the density step as it makes them). */
   int *state_healthy;
+  /* Per block: 1 if its last density sums (its last pair loop) found q at
+   * least 1 at every stencil offset |k| >= STENCIL_FAR_OFFSET, so that
+   * the next ones try the kernel's far form there (kernel.h); a hint for
+   * speed only: the numbers are the same either way. */
+  int *density_far;
+  int *pair_far;
   /* Per block: the timestep's rates of its gas particles (timestep.h),
    * recorded by the pair loop as it makes vsig and a (stored or not). */
   struct timestep_rates *timestep_rates;

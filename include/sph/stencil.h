@@ -18,6 +18,11 @@
 #define SPH_STENCIL_H
 
 enum { STENCIL_BLOCK = 256 };
+/* The least offset |k| whose q the pair loops take to be at least 1, so
+ * that they use the kernel's far form for it (kernel.h), checking that it
+ * is: in 1D with h about 1.2 times the spacing, q is about 0.8 at |k| = 1
+ * and 1.7 at |k| = 2. */
+enum { STENCIL_FAR_OFFSET = 2 };
 
 static inline int stencil_blocks(int n) {
   return (n + STENCIL_BLOCK - 1) / STENCIL_BLOCK;
