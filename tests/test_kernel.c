@@ -1,11 +1,13 @@
 /* The kernels (spec step 4, and kernel = ... of the modern mode):
  * normalisation, gradient against a finite difference, W >= 0, compact
- * support, and the step-4 routine returning W and dW/dr together. */
+ * support, the step-4 routine returning W and dW/dr together, and the far
+ * forms (bit for bit the full ones for q >= 1). */
 #include "sph/kernel.h"
 
 #include "check.h"
 
 #include <stdio.h>
+#include <string.h>
 
 /* int_{-R h}^{R h} W dx by 5-point Gauss-Legendre on each interval of width
  * h between the kernel's breakpoints (integers in q): exact for the
@@ -57,6 +59,39 @@ static void check_kernel(struct check_tally *t, int kind) {
   check_close(t, label, kernel_w_dw(kind, 0.0, 1.0 / h).dw, 0.0, 1e-15);
 }
 
+/* The number of q in [1, 4] where far(q) and full(q) differ in any bit
+ * (memcmp: -0 and +0 differ): the piece ends 1, 2, 3 and the doubles
+ * beside them, then a fine sweep. */
+static int far_form_misses(double (*full)(double), double (*far)(double)) {
+  const double ends[] = {1.0, nextafter(1.0, 2.0), nextafter(2.0, 1.0),
+                         2.0, nextafter(2.0, 3.0), nextafter(3.0, 2.0),
+                         3.0, nextafter(3.0, 4.0)};
+  enum { NENDS = sizeof ends / sizeof ends[0], SWEEP = 300000 };
+  int misses = 0;
+  for (int k = 0; k < NENDS + SWEEP; k++) {
+    const double q = k < NENDS ? ends[k] : 1.0 + 3.0 * (k - NENDS) / SWEEP;
+    const double a = full(q), b = far(q);
+    misses += memcmp(&a, &b, sizeof a) != 0;
+  }
+  return misses;
+}
+
+static void check_far_forms(struct check_tally *t) {
+  check_close(t, "cubic: far form of f differs for q >= 1 at (count)",
+              far_form_misses(kernel_cubic_f, kernel_cubic_f_far), 0, 0);
+  check_close(t, "cubic: far form of f' differs for q >= 1 at (count)",
+              far_form_misses(kernel_cubic_df, kernel_cubic_df_far), 0, 0);
+  check_close(t, "quintic: far form of f differs for q >= 1 at (count)",
+              far_form_misses(kernel_quintic_f, kernel_quintic_f_far), 0, 0);
+  check_close(t, "quintic: far form of f' differs for q >= 1 at (count)",
+              far_form_misses(kernel_quintic_df, kernel_quintic_df_far), 0, 0);
+  /* below 1 the (1 - q) piece counts: a far form that kept it, or a test
+   * that could not tell, would show 0 here */
+  const double q = 0.9;
+  check_true(t, "cubic: far form of f differs from f at q = 0.9",
+             kernel_cubic_f_far(q) != kernel_cubic_f(q));
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   for (int kind = KERNEL_CUBIC; kind <= KERNEL_WENDLAND_C4; kind++)
@@ -64,5 +99,6 @@ int main(void) {
   const double h = 0.7;
   check_close(&t, "cubic: W(0) = 2/(3h) (the spec's normalisation)",
               kernel_w_dw(KERNEL_CUBIC, 0.0, 1.0 / h).w, 2.0 / (3.0 * h), 1e-15);
+  check_far_forms(&t);
   return check_summary(&t, "test_kernel");
 }
