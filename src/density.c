@@ -103,12 +103,12 @@ KERNEL_INLINE void density_keep(const double *restrict hinv,
  * x_{i-k} is the gap of i - k, the same subtraction. f_far is used at the
  * offsets |k| >= STENCIL_FAR_OFFSET: the sums are those of f if every q
  * there is at least 1 (kernel.h). Returns the least of those q (HUGE_VAL
- * if none). With keep, also the h kept of the same particles
+ * if none; a NaN q is passed over: f_far and f are both +0 there). With keep, also the h kept of the same particles
  * (density_keep). */
 KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
-                                   const struct particles *p,
-                                   struct density_block *blk, int from,
-                                   int to, int K, int keep) {
+                                      const struct particles *p,
+                                      struct density_block *blk, int from,
+                                      int to, int K, int keep) {
   density_measure_gaps(p, blk, from, to, K);
   const double *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
@@ -159,11 +159,16 @@ KERNEL_INLINE double density_interior_kept(kernel_shape f, kernel_shape f_far,
 /* The interior sums with the far form where the block's last sums found
  * q >= 1 at the far offsets and these do too; else (done again) with f
  * at every offset. Either way the sums of f, and blk->far says whether q
- * was at least 1 there this time. */
+ * was at least 1 there this time. A kernel that is its own far form
+ * (f_far == f, a constant here) takes one pass. */
 KERNEL_INLINE void density_interior_of(kernel_shape f, kernel_shape f_far,
                                        const struct particles *p,
                                        struct density_block *blk, int from,
                                        int to, int K) {
+  if (f_far == f) {
+    (void)density_interior_kept(f, f, p, blk, from, to, K);
+    return;
+  }
   if (blk->far &&
       density_interior_kept(f, f_far, p, blk, from, to, K) >= 1.0)
     return;

@@ -76,7 +76,10 @@ struct pair_terms {
   double dudt; /* eq. (10) */
   double divv; /* m_b v_ab . grad_a W_ab(h_a) */
   double mu;   /* v_ab . r_hat if approaching and interacting, else 0 */
-  double q;    /* min(q_i, q_j), not summed */
+  /* min(q_i, q_j), or q_i if q_j is NaN (not summed): the far form holds
+   * for the pair when this is at least 1 (a NaN q_i gives +0 in both
+   * forms, kernel.h; the least q of a loop passes NaN over) */
+  double q;
 };
 
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
@@ -111,7 +114,7 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   t.dudt = j->m * term_i * vdotr * dwi; /* (10) */
   t.divv = j->m * vdotr * dwi;
   t.mu = qmin < c->support ? mu : 0.0;
-  t.q = qmin;
+  t.q = qi < qj || qj != qj ? qi : qj;
   return t;
 }
 
@@ -234,7 +237,7 @@ force_window_get(const struct force_arrays *a, const struct force_window *w,
  * zero and is left out. df_far is used for the pairs |k| >=
  * STENCIL_FAR_OFFSET: the sums are those of df if q_i and q_j of every
  * such pair are at least 1 (kernel.h). Returns the least of those q
- * (HUGE_VAL if none). */
+ * (HUGE_VAL if none; see pair_terms.q for NaN). */
 KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
                                     const struct force_constants *c,
                                     const struct force_arrays *arrays,
@@ -314,7 +317,8 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
  * form where the block's last pair loop found q >= 1 at the far offsets
  * and this one does too; else (done again) with df at every offset.
  * Either way the sums of df, and blk->far says whether q was at least 1
- * there this time. */
+ * there this time. A kernel that is its own far form (df_far == df, a
+ * constant here) takes one pass. */
 KERNEL_INLINE void force_window_pairs(kernel_slope df, kernel_slope df_far,
                                       const struct force_constants *c,
                                       const struct particles *p,
@@ -323,6 +327,10 @@ KERNEL_INLINE void force_window_pairs(kernel_slope df, kernel_slope df_far,
   const struct force_arrays arrays = force_arrays_of(p);
   struct force_window w;
   force_window_fill(c, &arrays, from - K, to - from + 2 * K, &w);
+  if (df_far == df) {
+    (void)force_interior(df, df, c, &arrays, &w, blk, from, to, K);
+    return;
+  }
   if (blk->far &&
       force_interior(df, df_far, c, &arrays, &w, blk, from, to, K) >= 1.0)
     return;

@@ -6,6 +6,8 @@
 
 #include "check.h"
 
+#include <float.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -61,11 +63,11 @@ static void check_kernel(struct check_tally *t, int kind) {
 
 /* The number of q in [1, 4] where far(q) and full(q) differ in any bit
  * (memcmp: -0 and +0 differ): the piece ends 1, 2, 3 and the doubles
- * beside them, then a fine sweep. */
+ * beside them, the largest double, infinity and NaN, then a fine sweep. */
 static int far_form_misses(double (*full)(double), double (*far)(double)) {
   const double ends[] = {1.0, nextafter(1.0, 2.0), nextafter(2.0, 1.0),
                          2.0, nextafter(2.0, 3.0), nextafter(3.0, 2.0),
-                         3.0, nextafter(3.0, 4.0)};
+                         3.0, nextafter(3.0, 4.0), DBL_MAX, INFINITY, NAN};
   enum { NENDS = sizeof ends / sizeof ends[0], SWEEP = 300000 };
   int misses = 0;
   for (int k = 0; k < NENDS + SWEEP; k++) {
@@ -90,6 +92,12 @@ static void check_far_forms(struct check_tally *t) {
   const double q = 0.9;
   check_true(t, "cubic: far form of f differs from f at q = 0.9",
              kernel_cubic_f_far(q) != kernel_cubic_f(q));
+  check_true(t, "cubic: far form of f' differs from f' at q = 0.9",
+             kernel_cubic_df_far(q) != kernel_cubic_df(q));
+  check_true(t, "quintic: far form of f differs from f at q = 0.9",
+             kernel_quintic_f_far(q) != kernel_quintic_f(q));
+  check_true(t, "quintic: far form of f' differs from f' at q = 0.9",
+             kernel_quintic_df_far(q) != kernel_quintic_df(q));
 }
 
 int main(void) {

@@ -12,6 +12,8 @@
 #include "check.h"
 #include "sim.h"
 
+#include <string.h>
+
 /* xorshift: the same numbers on every machine */
 static double uniform(unsigned long long *state) {
   *state ^= *state << 13;
@@ -131,11 +133,11 @@ static void compare(struct check_tally *t, const char *label,
   check_close(t, name, err_du / scale_du, 0.0, 10 * tol);
 }
 
-/* 1 if every block's hint (particles.h) is far: the last sums tried the
- * kernel's far form at |k| >= STENCIL_FAR_OFFSET. */
-static int all_far(const int *far, int n, int far_wanted) {
+/* 1 if every block's far-form hint (particles.h: 1 if its last sums
+ * found q >= 1 at every |k| >= STENCIL_FAR_OFFSET) is wanted. */
+static int all_hints(const int *hint, int n, int wanted) {
   for (int b = 0; b < stencil_blocks(n); b++)
-    if (far[b] != far_wanted)
+    if (hint[b] != wanted)
       return 0;
   return 1;
 }
@@ -166,16 +168,94 @@ static void far_form(struct check_tally *t) {
     p.gather_width[b] = 0; /* not the set-up's, wide at its contact */
   compare(t, "lattice, h = 1.2 dx", &par, &p, 0, 1, 1e-13);
   check_true(t, "lattice, h = 1.2 dx: every block's density hint is far",
-             all_far(p.density_far, p.n, 1));
+             all_hints(p.density_far, p.n, 1));
   check_true(t, "lattice, h = 1.2 dx: every block's pair hint is far",
-             all_far(p.pair_far, p.n, 1));
+             all_hints(p.pair_far, p.n, 1));
   for (int i = 0; i < p.n; i++)
     p.h[i] = (2.15 + 0.1 * uniform(&s)) * dx;
   compare(t, "lattice, h = 2.2 dx after 1.2 dx", &par, &p, 0, 1, 1e-13);
   check_true(t, "lattice, h = 2.2 dx: no block's density hint is far",
-             all_far(p.density_far, p.n, 0));
+             all_hints(p.density_far, p.n, 0));
   check_true(t, "lattice, h = 2.2 dx: no block's pair hint is far",
-             all_far(p.pair_far, p.n, 0));
+             all_hints(p.pair_far, p.n, 0));
+  particles_free(&p);
+}
+
+/* Density (with varh, the h iterations of (7) and the h kept), the EOS
+ * and the pair loop from p's state, every block's far-form hints set to
+ * hint and its first density stencil width to width first; the h, rho, a
+ * and du/dt they make go to out[0 .. 4n), and p's h, rho and stencil
+ * widths are put back. */
+static void sums_with_hints(const struct params *par, struct particles *p,
+                            int hint, int width, double *out) {
+  const int n = p->n, nblocks = stencil_blocks(n);
+  double *saved = malloc(2 * (size_t)n * sizeof *saved);
+  int *widths = malloc((size_t)nblocks * sizeof *widths);
+  if (!saved || !widths)
+    exit(2);
+  memcpy(saved, p->h, n * sizeof *saved);
+  memcpy(saved + n, p->rho, n * sizeof *saved);
+  memcpy(widths, p->gather_width, nblocks * sizeof *widths);
+  for (int b = 0; b < nblocks; b++) {
+    p->density_far[b] = p->pair_far[b] = hint;
+    p->gather_width[b] = width;
+  }
+  if (density_compute(par, 0, p, NULL) != 0)
+    exit(2);
+  eos_compute(par, p);
+  force_compute(par, p, FORCE_STORE_ALL);
+  const double *made[] = {p->h, p->rho, p->a, p->dudt};
+  for (int k = 0; k < 4; k++)
+    memcpy(out + k * n, made[k], n * sizeof *out);
+  memcpy(p->h, saved, n * sizeof *saved);
+  memcpy(p->rho, saved + n, n * sizeof *saved);
+  memcpy(p->gather_width, widths, nblocks * sizeof *widths);
+  free(saved);
+  free(widths);
+}
+
+/* The far form kept: on a jittered lattice with h about 1.2 dx (q >= 1.3
+ * at |k| = 2), with varh, the sums that start from far hints keep the far
+ * form (the hints stay 1) and give bit for bit the full form's: the
+ * density particle by particle (a first stencil of 5, wider than the
+ * vectorised loops take, which the h iterations keep), the pair loop
+ * from hints of 0. */
+static void far_form_kept(struct check_tally *t, const char *kernel) {
+  struct params par;
+  struct particles p;
+  char kernel_word[64];
+  snprintf(kernel_word, sizeof kernel_word, "kernel=%s", kernel);
+  SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
+            "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
+            "xmax=0.5", "varh=1", "nh_iter=3", kernel_word);
+  unsigned long long s = 4711;
+  const double dx = (par.xmax - par.xmin) / p.n;
+  for (int i = 0; i < p.n; i++) {
+    p.x[i] = par.xmin + (i + 0.45 + 0.1 * uniform(&s)) * dx;
+    p.m[i] = dx;
+    p.h[i] = 1.2 * dx;
+    p.rho[i] = 1.0;
+    p.v[i] = uniform(&s) - 0.5;
+    p.u[i] = 1.0 + uniform(&s);
+    p.type[i] = PARTICLE_GAS;
+  }
+  p.nghost = 0;
+  const int n = p.n;
+  double *far = malloc(8 * (size_t)n * sizeof *far), *full = far + 4 * n;
+  if (!far)
+    exit(2);
+  sums_with_hints(&par, &p, 1, 0, far);
+  char name[128];
+  snprintf(name, sizeof name, "%s, varh: the far form is kept in every block",
+           kernel);
+  check_true(t, name, all_hints(p.density_far, n, 1) &&
+                          all_hints(p.pair_far, n, 1));
+  sums_with_hints(&par, &p, 0, 5, full);
+  snprintf(name, sizeof name,
+           "%s, varh: h, rho, a, du/dt of the far form bit for bit the full "
+           "form's", kernel);
+  check_true(t, name, memcmp(far, full, 4 * (size_t)n * sizeof *far) == 0);
+  free(far);
   particles_free(&p);
 }
 
@@ -221,5 +301,7 @@ int main(void) {
   particles_free(&p);
 
   far_form(&t);
+  far_form_kept(&t, "cubic");
+  far_form_kept(&t, "quintic");
   return check_summary(&t, "test_pairs");
 }

@@ -18,11 +18,14 @@
  * Each kernel also has its "far" form, f and f' for q >= 1 only: the
  * cubic's and the quintic's (1 - q) piece, whose clamp is exactly +0
  * there, left out; the Wendland functions have no such piece and are
- * their own far form. For q >= 1 the far form gives bit for bit what the
- * full one gives: x - (+0) is x, (+0) - x is -x as 0.0 - x computes it,
- * and x + (+0) is x for the quintic's x = A - B, which is never -0; the
- * other operations are the same, in the same order. The pair loops use
- * it for the offsets whose q is at least 1 (density.c, force.c). */
+ * their own far form. For q >= 1 (and for a NaN q, where every clamp is
+ * +0 too) the far form gives bit for bit what the full one gives:
+ * x - (+0) is x; (+0) - x stays 0.0 - x in the far form (not -x, which
+ * is -0 at x = +0); x + (+0) is x for the quintic's x = A - B, which is
+ * never -0; the other operations are the same, in the same order (with
+ * multiply-adds fused, as clang does, each form's fused operations round
+ * the same exact values). The pair loops use it for the offsets whose q
+ * is at least 1 (density.c, force.c). */
 #ifndef SPH_KERNEL_H
 #define SPH_KERNEL_H
 

@@ -75,7 +75,8 @@ struct particles {
   /* Per block: 1 if its last density sums (its last pair loop) found q at
    * least 1 at every stencil offset |k| >= STENCIL_FAR_OFFSET, so that
    * the next ones try the kernel's far form there (kernel.h); a hint for
-   * speed only: the numbers are the same either way. */
+   * speed only: the numbers are the same either way. Only the vectorised
+   * loops of stencils up to 4 wide set it; other blocks keep theirs. */
   int *density_far;
   int *pair_far;
   /* Per block: the timestep's rates of its gas particles (timestep.h),
