@@ -76,10 +76,9 @@ struct pair_terms {
   double dudt; /* eq. (10) */
   double divv; /* m_b v_ab . grad_a W_ab(h_a) */
   double mu;   /* v_ab . r_hat if approaching and interacting, else 0 */
-  /* min(q_i, q_j), or q_i if q_j is NaN (not summed): the far form holds
-   * for the pair when this is at least 1 (a NaN q_i gives +0 in both
-   * forms, kernel.h; the least q of a loop passes NaN over) */
-  double q;
+  /* q_i and q_j (not summed): the far form holds for the pair when both
+   * are at least 1 (or NaN: +0 in both forms, kernel.h) */
+  double qi, qj;
 };
 
 /* Eqs. (2), (8), (9) and (10) for the pair (i, j), sharing r, r_hat,
@@ -114,7 +113,8 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   t.dudt = j->m * term_i * vdotr * dwi; /* (10) */
   t.divv = j->m * vdotr * dwi;
   t.mu = qmin < c->support ? mu : 0.0;
-  t.q = qi < qj || qj != qj ? qi : qj;
+  t.qi = qi;
+  t.qj = qj;
   return t;
 }
 
@@ -147,7 +147,7 @@ struct force_block {
 KERNEL_INLINE struct pair_terms force_block_get(const struct force_block *blk,
                                                 int b) {
   const struct pair_terms sum = {blk->a[b], blk->dudt[b], blk->divv[b],
-                                 blk->mu[b], 0.0};
+                                 blk->mu[b], 0.0, 0.0};
   return sum;
 }
 
@@ -237,7 +237,7 @@ force_window_get(const struct force_arrays *a, const struct force_window *w,
  * zero and is left out. df_far is used for the pairs |k| >=
  * STENCIL_FAR_OFFSET: the sums are those of df if q_i and q_j of every
  * such pair are at least 1 (kernel.h). Returns the least of those q
- * (HUGE_VAL if none; see pair_terms.q for NaN). */
+ * (HUGE_VAL if none; a NaN q is passed over). */
 KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
                                     const struct force_constants *c,
                                     const struct force_arrays *arrays,
@@ -253,7 +253,7 @@ KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
 #pragma omp simd reduction(min : q_far)
   for (int i = from; i < to; i++) {
     const struct force_particle pi = force_window_get(arrays, w, i);
-    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0};
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 #pragma GCC unroll 16
     for (int k = -K; k <= K; k++) {
       if (k == 0)
@@ -262,7 +262,8 @@ KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
       const double rhat = k < 0 ? 1.0 : -1.0; /* i + k lies to the left */
       if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
         const struct pair_terms t = force_pair(df_far, c, &pi, &pj, rhat);
-        q_far = t.q < q_far ? t.q : q_far;
+        q_far = t.qi < q_far ? t.qi : q_far; /* each: a NaN passes over */
+        q_far = t.qj < q_far ? t.qj : q_far;
         pair_terms_add(&sum, &t);
       } else {
         const struct pair_terms t = force_pair(df, c, &pi, &pj, rhat);
@@ -292,7 +293,7 @@ KERNEL_INLINE void force_cut(kernel_slope df, const struct force_constants *c,
   const int n = p->n;
   for (int i = lo; i < hi; i++) {
     const struct force_particle pi = force_particle_of(c, &arrays, i);
-    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0};
+    struct pair_terms sum = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     const int first = i - K < 0 ? 0 : i - K, last = i + K >= n ? n - 1 : i + K;
     for (int j = first; j <= last; j++) {
       /* q as force_pair computes it (keep the two the same: the skipped
