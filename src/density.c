@@ -103,8 +103,8 @@ KERNEL_INLINE void density_keep(const double *restrict hinv,
  * x_{i-k} is the gap of i - k, the same subtraction. f_far is used at the
  * offsets |k| >= STENCIL_FAR_OFFSET: the sums are those of f if every q
  * there is at least 1 (kernel.h). Returns the least of those q (HUGE_VAL
- * if none; a NaN q is passed over: f_far and f are both +0 there). With keep, also the h kept of the same particles
- * (density_keep). */
+ * if none; a NaN q is passed over: f_far and f are both +0 there). With
+ * keep, also the h kept of the same particles (density_keep). */
 KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
                                       const struct particles *p,
                                       struct density_block *blk, int from,
