@@ -55,9 +55,36 @@ static int within_agrees(const double *x, const double *hinv, int start,
   return ok;
 }
 
+/* stencil_room_covers against its definition, room[b] * hinv[b] >= support
+ * for every b: for each length 1..13 (the vector loop and its remainder)
+ * and each position, one room at q just below the support (not covered),
+ * exactly at it (covered), or NaN (not < support: covered). */
+static int covers_agrees(void) {
+  enum { LEN = 13 };
+  const double below = nextafter((double)SUPPORT, 0.0);
+  const double one_q[3] = {below, SUPPORT, NAN};
+  const int want[3] = {0, 1, 1};
+  double room[LEN], hinv[LEN];
+  int ok = 1;
+  for (int len = 1; len <= LEN; len++)
+    for (int at = 0; at < len; at++)
+      for (int c = 0; c < 3; c++) {
+        for (int b = 0; b < len; b++) {
+          room[b] = 0.5 * (b + 5); /* q = b + 5 > support */
+          hinv[b] = 2.0;
+        }
+        room[at] = one_q[c];
+        hinv[at] = 1.0;
+        ok &= stencil_room_covers(room, hinv, len, SUPPORT) == want[c];
+      }
+  return ok;
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   static double x[N], h[N], hinv[N];
+  check_true(&t, "room covers: q below, at and NaN, any length and place",
+             covers_agrees());
   /* uneven spacing; h = 1.2 dx, but 60x larger for 20 particles at the
    * end of block 2 [512, 768): they reach ~144 particles into block 3 */
   for (int i = 0; i < N; i++) {
