@@ -139,11 +139,13 @@ static void move_down(struct particles *p, int i, int j) {
 
 int particles_out_of_order(const struct particles *p, int start, int end) {
   const double *restrict x = p->x;
-  int disorder = 0;
-#pragma omp simd reduction(| : disorder)
-  for (int i = start + 1; i < end; i++)
-    disorder |= x[i] < x[i - 1];
-  return disorder;
+  double in_order = 1.0; /* 1.0 or 0.0: a double, so that it vectorises */
+#pragma omp simd reduction(min : in_order)
+  for (int i = start + 1; i < end; i++) {
+    const double ok = x[i] < x[i - 1] ? 0.0 : 1.0;
+    in_order = ok < in_order ? ok : in_order;
+  }
+  return !(in_order > 0.0);
 }
 
 /* 1 if the real particles are in order of x (a parallel scan: between
