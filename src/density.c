@@ -6,6 +6,7 @@
 #include "sph/neighbours.h"
 #include "sph/stencil.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -34,6 +35,13 @@ struct density_block {
   int glo, ghi;                 /* ghost window of the last edge particle */
   double hinv[STENCIL_BLOCK];   /* 1 / h for the trial h of each particle */
   double room[STENCIL_BLOCK];   /* stencil_room for width */
+  /* The least room * 1/h of the last check that width covers the trial h
+   * (density_cover), -HUGE_VAL if room changed since */
+  double room_q;
+  /* In the last iteration of (7): the least q, for the trial h, of the
+   * interior particles at the offsets -width and width (q there is the
+   * room of width - 1), HUGE_VAL if not measured */
+  double edge_q;
   double sum[STENCIL_BLOCK];    /* sum_b m_b f(q_ab) for that h */
   /* The distances of the vectorised loop, the same in every h iteration:
    * gap[k - 1][j - start + gap_width] = x_{j+k} - x_j, k = 1..gap_width,
@@ -104,7 +112,8 @@ KERNEL_INLINE void density_keep(const double *restrict hinv,
  * offsets |k| >= STENCIL_FAR_OFFSET: the sums are those of f if every q
  * there is at least 1 (kernel.h). Returns the least of those q (HUGE_VAL
  * if none; a NaN q is passed over: f_far and f are both +0 there). With
- * keep, also the h kept of the same particles (density_keep). */
+ * keep, also the h kept of the same particles (density_keep) and
+ * blk->edge_q. */
 KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
                                       const struct particles *p,
                                       struct density_block *blk, int from,
@@ -117,7 +126,8 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
   double(*restrict gap)[DENSITY_GAPS] = blk->gap; /* read only */
   const int s = blk->start, offset = K - s;
   double q_far = HUGE_VAL; /* the least q of the offsets given f_far */
-#pragma omp simd reduction(min : q_far)
+  double q_edge = HUGE_VAL; /* ... of the offsets -K and K */
+#pragma omp simd reduction(min : q_far, q_edge)
   for (int i = from; i < to; i++) {
     double total = 0.0;
 #pragma GCC unroll 16
@@ -129,6 +139,8 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
       const double r =
           k < 0 ? gap[-k - 1][i + k + offset] : gap[k - 1][i + offset];
       const double q = r * hinv[i - s];
+      if (keep && (k == -K || k == K))
+        q_edge = q < q_edge ? q : q_edge;
       if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
         q_far = q < q_far ? q : q_far;
         total += m[i + k] * f_far(q);
@@ -143,6 +155,7 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
   if (keep) {
     blk->kept_from = from - s;
     blk->kept_to = to - s;
+    blk->edge_q = q_edge;
   }
   return q_far;
 }
@@ -275,6 +288,7 @@ static void density_set_width(const struct particles *p,
                               struct density_block *blk, int w) {
   blk->width = w;
   stencil_room(p->x, p->n, blk->start, blk->end, w, blk->room);
+  blk->room_q = -HUGE_VAL;
 }
 
 /* The smallest width that covers the block for the h of hinv, searched
@@ -295,8 +309,11 @@ static int density_width_for(const struct particles *p,
  * Returns 0, or -1 if that takes more than blk->max_width. */
 static int density_cover(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
-  if (stencil_room_covers(blk->room, blk->hinv, len, p->support))
+  const double least = stencil_room_least_q(blk->room, blk->hinv, len);
+  if (!(least < p->support)) {
+    blk->room_q = least;
     return 0;
+  }
   const int width = density_width_for(p, blk, blk->hinv, blk->width);
   if (width > blk->max_width)
     return -1;
@@ -304,18 +321,37 @@ static int density_cover(const struct particles *p, struct density_block *blk) {
   return 0;
 }
 
+/* The 1/h kept is 1 / (1 / (the trial 1/h)), the trial's to two rounding
+ * errors, and a q of it one more: a q of the trial h this far from the
+ * support (relative) is on the same side of it for the h kept. */
+enum { DENSITY_KEPT_MARGIN_ULPS = 4096 };
+
+static int surely_at_least(double q_trial, double support) {
+  return q_trial >= support * (1.0 + DENSITY_KEPT_MARGIN_ULPS * DBL_EPSILON);
+}
+
+static int surely_below(double q_trial, double support) {
+  return q_trial < support * (1.0 - DENSITY_KEPT_MARGIN_ULPS * DBL_EPSILON);
+}
+
 /* The smallest width that covers the block for the 1/h kept (the pair
  * loop's input and the next call's first guess). The width of the last
  * iteration covers its trial h, which the h kept may differ from in the
- * last bit: checked again with the room already measured. */
+ * last bit: checked again with the room already measured, unless the
+ * last check's least q was clear of the support. Then one less is tried,
+ * unless an interior particle's q at the offsets +-width (edge_q, for the
+ * trial h) was clearly short of the support. */
 static int density_kept_width(const struct particles *p,
                               struct density_block *blk,
                               const double *hinv_kept) {
   const int len = blk->end - blk->start;
-  if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
+  if (!surely_at_least(blk->room_q, p->support) &&
+      !stencil_room_covers(blk->room, hinv_kept, len, p->support))
     return density_width_for(p, blk, hinv_kept, blk->width);
   if (blk->width == 0)
     return 0;
+  if (surely_below(blk->edge_q, p->support))
+    return blk->width;
   stencil_room(p->x, p->n, blk->start, blk->end, blk->width - 1, blk->room);
   if (!stencil_room_covers(blk->room, hinv_kept, len, p->support))
     return blk->width;
@@ -371,6 +407,7 @@ static int density_block_compute(const struct params *par, double hfac,
   blk.gap_width = 0;
   blk.max_width = from.max_width;
   blk.far = p->density_far[b];
+  blk.edge_q = HUGE_VAL;
   density_set_width(p, &blk, p->gather_width[b] < blk.max_width
                                  ? p->gather_width[b]
                                  : blk.max_width);

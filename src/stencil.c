@@ -24,18 +24,21 @@ void stencil_room(const double *x, int n, int start, int end, int K,
     room[i - start] = i - K - 1 >= 0 ? fabs(x[i] - x[i - K - 1]) : HUGE_VAL;
 }
 
-/* The least q reduced as a double: an int "or" of the comparisons costs
- * four shuffles per vector to narrow the masks. A NaN q passes over, as it
- * is not < support. */
-int stencil_room_covers(const double *room, const double *hinv, int len,
-                        double support) {
+/* Reduced as a double: an int "or" of the comparisons would cost four
+ * shuffles per vector to narrow the masks. */
+double stencil_room_least_q(const double *room, const double *hinv, int len) {
   double least = HUGE_VAL;
 #pragma omp simd reduction(min : least)
   for (int b = 0; b < len; b++) {
     const double q = room[b] * hinv[b];
     least = q < least ? q : least;
   }
-  return !(least < support);
+  return least;
+}
+
+int stencil_room_covers(const double *room, const double *hinv, int len,
+                        double support) {
+  return !(stencil_room_least_q(room, hinv, len) < support);
 }
 
 static int covers(const double *x, int n, int start, int end,

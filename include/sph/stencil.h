@@ -48,6 +48,10 @@ static inline void stencil_blocks_of_range(int start, int end, int *first,
 void stencil_room(const double *x, int n, int start, int end, int K,
                   double *room);
 
+/* The least q = room[b] * hinv[b] over b in [0, len) (a NaN q passes
+ * over; HUGE_VAL if there is none). */
+double stencil_room_least_q(const double *room, const double *hinv, int len);
+
 /* 1 if room[b] * hinv[b] >= support for every b in [0, len). */
 int stencil_room_covers(const double *room, const double *hinv, int len,
                         double support);
