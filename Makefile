@@ -317,8 +317,9 @@ valgrind: | $(HARDEN_STAMP)
 
 # ---- performance (never timed in the tests) ----
 .PHONY: bench
-bench: $(BIN)/sph1d $(BUILD)/clock_probe_scalar | $(DEPS_STAMP)
-	$(PY) scripts/bench.py --clock-probe $(BUILD)/clock_probe_scalar $(BENCH_ARGS)
+bench: $(BIN)/sph1d $(BUILD)/clock_probe_scalar $(BUILD)/fp_throughput | $(DEPS_STAMP)
+	$(PY) scripts/bench.py --clock-probe $(BUILD)/clock_probe_scalar \
+	  --fp-probe $(BUILD)/fp_throughput $(BENCH_ARGS)
 
 # Two revisions' steps alternating in one process (scripts/ab.sh): the
 # way to compare changes of a few per cent on a noisy machine.

@@ -13,13 +13,16 @@ made under each OpenMP wait policy asked for: "default" (OMP_WAIT_POLICY
 unset: the runtime spins a while, then sleeps), "passive" (a waiting
 thread sleeps at once) or "active" (it spins).
 
-With --clock-probe PROGRAM (make bench gives build/clock_probe_scalar,
-scripts/clock_probe.c) each round starts with the time of one dependent FP
-add: the core's clock, which the host lowers when it is loaded, recorded
-beside the times so that a run shows the state of the host it ran in.
+Each round can start with probes of the host (PROBES below), recorded
+beside the times so that a run shows the state of the host it ran in:
+--clock-probe PROGRAM (make bench gives build/clock_probe_scalar,
+scripts/clock_probe.c), the time of one dependent FP add, which rises when
+the host lowers the core's clock; --fp-probe PROGRAM (build/fp_throughput,
+scripts/fp_throughput.c), how much FP work 2 threads do against 1 when
+they share no data: what the host gives the second thread at the time.
 
   bench.py [--sizes 1e3 1e4 ...] [--repeats 7] [--policies default passive]
-           [--clock-probe PROGRAM] [--out runs/bench]
+           [--clock-probe PROGRAM] [--fp-probe PROGRAM] [--out runs/bench]
 """
 from __future__ import annotations
 
@@ -27,10 +30,13 @@ import argparse
 import json
 import math
 import os
+import re
 import statistics
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 import matplotlib
 
@@ -73,31 +79,75 @@ def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict
             "peak_bytes_per_particle": max(r["peak_bytes_per_particle"] for r in n_runs)}
 
 
-def clock_ns_per_add(probe: Path) -> float:
-    """The probe's ns per dependent FP add (its first line: "scalar: 1.054 ns
-    per dependent add: ...")."""
-    out = subprocess.run([str(probe)], check=True, capture_output=True, text=True,
-                         timeout=60).stdout
+def clock_ns_per_add(out: str) -> float:
+    """The clock probe's ns per dependent FP add (its first line: "scalar:
+    1.054 ns per dependent add: ...")."""
     words = out.split()
     if len(words) < 3 or words[2] != "ns":
-        raise RuntimeError(f"{probe}: unexpected output {out!r}")
+        raise ValueError("no ns per add")
     return float(words[1])
 
 
+def fp_two_thread_work(out: str) -> float:
+    """fp_throughput's work per second of 2 threads over 1 ("... 2 threads do
+    1.79x the work per second of 1 ...")."""
+    found = re.search(r"2 threads do ([0-9.]+)x", out)
+    if found is None:
+        raise ValueError("no ratio of work")
+    return float(found.group(1))
+
+
+@dataclass(frozen=True)
+class Probe:
+    """A program run before each round: its option, its key in bench.json,
+    how to read its output, how the footer and the plot's title name it."""
+    option: str
+    key: str
+    read: Callable[[str], float]
+    digits: int  # of the readings in the footer (as the program prints them)
+    footer: str
+    title: str
+    env: tuple[tuple[str, str], ...] = ()
+
+
+PROBES = (
+    Probe("--clock-probe", "clock_ns_per_add", clock_ns_per_add, 3,
+          "clock probe at the start of each round: {values} ns per dependent FP add "
+          "(median {median:.3f}; the clock in GHz is the add's latency in cycles "
+          "over this)", "FP add {median:.2f} ns (clock probe)"),
+    Probe("--fp-probe", "fp_two_thread_work", fp_two_thread_work, 2,
+          "FP probe at the start of each round: 2 threads did {values} times the "
+          "FP work per second of 1 (median {median:.2f}; what the host gave 2 "
+          "threads that share no data, 1 then 2 threads for 0.7 s each)",
+          "2-thread FP probe {median:.2f}x",
+          (("OMP_WAIT_POLICY", "passive"),)),
+)
+
+
+def run_probe(probe: Probe, program: Path) -> float:
+    env = dict(os.environ, **dict(probe.env))
+    out = subprocess.run([str(program)], check=True, capture_output=True, text=True,
+                         timeout=120, env=env).stdout
+    try:
+        return probe.read(out)
+    except ValueError as e:
+        raise RuntimeError(f"{program} ({probe.option}): {e} in its output {out!r}") from e
+
+
 def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
-            probe: Path | None = None) -> tuple[list[dict], list[dict], list[float]]:
+            probes: dict[Probe, Path]) -> tuple[list[dict], list[dict], dict]:
     """repeats rounds, each over every size in turn: a 1-thread run, then a
     2-thread run under each policy. A slow spell of the machine (they last
     seconds to minutes here) then falls on a few rounds of every size,
     not on all the runs of one. Returns the summaries (per size, 1 thread
     first) and per size and policy the speed-up of each 2-thread run
-    against the 1-thread run of its round, and the clock probe's ns per add
-    at the start of each round (none without a probe)."""
+    against the 1-thread run of its round, and each probe's readings at
+    the start of each round."""
     runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
-    clock = []
+    readings = {probe: [] for probe in probes}
     for k in range(repeats):
-        if probe is not None:
-            clock.append(clock_ns_per_add(probe))
+        for probe, program in probes.items():
+            readings[probe].append(run_probe(probe, program))
         for n in sizes:
             runs[n]["one"].append(run_once(n, 1, steps_for(n), outdir, "default"))
             for policy in policies:
@@ -114,7 +164,7 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
                       for a, b in zip(one, two)]
             speedups.append({"n": one[0]["n"], "policy": policy,
                              "median_of_pairs": statistics.median(ratios), "pairs": ratios})
-    return summaries, speedups, clock
+    return summaries, speedups, readings
 
 
 def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
@@ -143,7 +193,7 @@ def label_of(r: dict) -> str:
     return f"{r['threads']} threads, {r['policy']} wait policy"
 
 
-def plot(results: list[dict], out: Path, machine: str, clock: list[float]) -> None:
+def plot(results: list[dict], out: Path, machine: str, readings: dict) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     curves = sorted({(r["threads"], r["policy"]) for r in results},
                     key=lambda c: (c[0], c[1] != "default", c[1]))
@@ -166,7 +216,8 @@ def plot(results: list[dict], out: Path, machine: str, clock: list[float]) -> No
     ax.set_title("sph1d: cost of a full step, Sod shock tube\n"
                  f"{machine}, {os.cpu_count()} CPUs; medians of "
                  f"{len(results[0]['ns_all'])} rounds"
-                 + (f"; FP add {statistics.median(clock):.2f} ns (clock probe)" if clock else ""),
+                 + "".join(f"; {probe.title.format(median=statistics.median(values))}"
+                           for probe, values in readings.items()),
                  fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
@@ -204,6 +255,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--clock-probe", type=Path, default=None,
                         help="program printing ns per dependent FP add "
                              "(scripts/clock_probe.c), run before each round")
+    parser.add_argument("--fp-probe", type=Path, default=None,
+                        help="program printing the FP work of 2 threads over 1 "
+                             "(scripts/fp_throughput.c), run before each round")
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     if args.repeats < 1:
@@ -212,10 +266,15 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     scratch = args.out / "scratch"
     sizes = list(dict.fromkeys(int(s) for s in args.sizes))
-    if args.clock_probe is not None and not os.access(args.clock_probe, os.X_OK):
-        parser.error(f"--clock-probe {args.clock_probe}: not an executable file")
-    results, speedups, clock = measure(sizes, args.repeats, scratch, policies,
-                                       args.clock_probe)
+    probes = {}
+    for probe in PROBES:
+        program = getattr(args, probe.option[2:].replace("-", "_"))
+        if program is None:
+            continue
+        if not os.access(program, os.X_OK):
+            parser.error(f"{probe.option} {program}: not an executable file")
+        probes[probe] = program
+    results, speedups, readings = measure(sizes, args.repeats, scratch, policies, probes)
     for r in results:
         print(f"N = {r['n']:>9d}, {label_of(r)}: {r['ns_per_particle_step']:8.1f} "
               f"ns/particle/step (median of {args.repeats}: "
@@ -225,21 +284,20 @@ def main(argv: list[str] | None = None) -> int:
               f"{', '.join(f'{x:.2f}' for x in s['pairs'])}")
     write = snapshot_cost(int(1e6), args.repeats, scratch)
     summary = {"policies": policies, "results": results, "speedups": speedups,
-               "snapshot_1e6": write, "clock_ns_per_add": clock,
+               "snapshot_1e6": write,
+               **{probe.key: values for probe, values in readings.items()},
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
-    plot(results, args.out, summary["cpu"], clock)
+    plot(results, args.out, summary["cpu"], readings)
     print(table(results, speedups, policies))
     print(f"HDF5 snapshot of {write['n']} particles: {write['write_seconds']:.3f} s; "
           f"5 steps: {write['five_steps_seconds']:.3f} s (ratio {write['ratio']:.2f}; "
           f"medians of {args.repeats}: writes "
           f"{', '.join(f'{x:.3f}' for x in write['write_seconds_all'])} s)")
-    if clock:
-        print(f"clock probe at the start of each round: "
-              f"{', '.join(f'{x:.3f}' for x in clock)} ns per dependent FP add "
-              f"(median {statistics.median(clock):.3f}; the clock in GHz is the "
-              f"add's latency in cycles over this)")
+    for probe, values in readings.items():
+        print(probe.footer.format(values=", ".join(f"{x:.{probe.digits}f}" for x in values),
+                                  median=statistics.median(values)))
     print(f"wrote {args.out / 'bench.json'} and {args.out / 'bench.png'}")
     return 0
 
