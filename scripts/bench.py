@@ -99,9 +99,11 @@ def fp_two_thread_work(out: str) -> float:
 
 @dataclass(frozen=True)
 class Probe:
-    """A program run before each round: its option, its key in bench.json,
-    how to read its output, how the footer and the plot's title name it."""
+    """A program run before each round: its option (and the option's help),
+    its key in bench.json, how to read its output, how the footer and the
+    plot's title name it, and the environment it runs in."""
     option: str
+    help: str
     key: str
     read: Callable[[str], float]
     digits: int  # of the readings in the footer (as the program prints them)
@@ -111,27 +113,40 @@ class Probe:
 
 
 PROBES = (
-    Probe("--clock-probe", "clock_ns_per_add", clock_ns_per_add, 3,
+    Probe("--clock-probe", "program printing ns per dependent FP add "
+          "(scripts/clock_probe.c), run before each round",
+          "clock_ns_per_add", clock_ns_per_add, 3,
           "clock probe at the start of each round: {values} ns per dependent FP add "
           "(median {median:.3f}; the clock in GHz is the add's latency in cycles "
           "over this)", "FP add {median:.2f} ns (clock probe)"),
-    Probe("--fp-probe", "fp_two_thread_work", fp_two_thread_work, 2,
+    Probe("--fp-probe", "program printing the FP work of 2 threads over 1 "
+          "(scripts/fp_throughput.c), run before each round",
+          "fp_two_thread_work", fp_two_thread_work, 2,
           "FP probe at the start of each round: 2 threads did {values} times the "
           "FP work per second of 1 (median {median:.2f}; what the host gave 2 "
-          "threads that share no data, 1 then 2 threads for 0.7 s each)",
+          "threads that share no data, the same work on 1 then on 2 threads)",
           "2-thread FP probe {median:.2f}x",
           (("OMP_WAIT_POLICY", "passive"),)),
 )
 
 
+def option_dest(option: str) -> str:
+    """argparse's attribute for a long option: --clock-probe -> clock_probe."""
+    return option.lstrip("-").replace("-", "_")
+
+
 def run_probe(probe: Probe, program: Path) -> float:
     env = dict(os.environ, **dict(probe.env))
-    out = subprocess.run([str(program)], check=True, capture_output=True, text=True,
-                         timeout=120, env=env).stdout
+    done = subprocess.run([str(program)], capture_output=True, text=True, timeout=120,
+                          env=env)
+    if done.returncode != 0:
+        raise RuntimeError(f"{program} ({probe.option}) failed with status "
+                           f"{done.returncode}: {done.stderr.strip()!r}")
     try:
-        return probe.read(out)
+        return probe.read(done.stdout)
     except ValueError as e:
-        raise RuntimeError(f"{program} ({probe.option}): {e} in its output {out!r}") from e
+        raise RuntimeError(f"{program} ({probe.option}): {e} in its output "
+                           f"{done.stdout!r}") from e
 
 
 def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
@@ -252,12 +267,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--policies", nargs="+", default=["default", "passive"],
                         choices=["default", "passive", "active"],
                         help="OpenMP wait policies of the 2-thread runs")
-    parser.add_argument("--clock-probe", type=Path, default=None,
-                        help="program printing ns per dependent FP add "
-                             "(scripts/clock_probe.c), run before each round")
-    parser.add_argument("--fp-probe", type=Path, default=None,
-                        help="program printing the FP work of 2 threads over 1 "
-                             "(scripts/fp_throughput.c), run before each round")
+    for probe in PROBES:
+        parser.add_argument(probe.option, type=Path, default=None, help=probe.help)
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     if args.repeats < 1:
@@ -268,7 +279,7 @@ def main(argv: list[str] | None = None) -> int:
     sizes = list(dict.fromkeys(int(s) for s in args.sizes))
     probes = {}
     for probe in PROBES:
-        program = getattr(args, probe.option[2:].replace("-", "_"))
+        program = getattr(args, option_dest(probe.option))
         if program is None:
             continue
         if not os.access(program, os.X_OK):
@@ -285,7 +296,7 @@ def main(argv: list[str] | None = None) -> int:
     write = snapshot_cost(int(1e6), args.repeats, scratch)
     summary = {"policies": policies, "results": results, "speedups": speedups,
                "snapshot_1e6": write,
-               **{probe.key: values for probe, values in readings.items()},
+               **{probe.key: readings.get(probe, []) for probe in PROBES},
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")

@@ -39,8 +39,9 @@ struct density_block {
    * (density_cover), -HUGE_VAL if room changed since */
   double room_q;
   /* In the last iteration of (7): the least q, for the trial h, of the
-   * interior particles at the offsets -width and width (q there is the
-   * room of width - 1), HUGE_VAL if not measured */
+   * interior particles' rooms for width - 1 (the lesser q of the offsets
+   * -width and width, taken as stencil_room takes the lesser distance; a
+   * NaN passes over), HUGE_VAL if not measured */
   double edge_q;
   double sum[STENCIL_BLOCK];    /* sum_b m_b f(q_ab) for that h */
   /* The distances of the vectorised loop, the same in every h iteration:
@@ -105,6 +106,32 @@ KERNEL_INLINE void density_keep(const double *restrict hinv,
   hinv_kept[b] = 1.0 / h_kept[b];
 }
 
+/* The 1/h kept is 1 / (1 / (the trial 1/h)): the trial's to two rounding
+ * errors while both quotients are normal numbers, and a q of it is one
+ * more rounding, so a q of the trial h that is DENSITY_KEPT_MARGIN *
+ * DBL_EPSILON (relative) from the support is on the same side of it for
+ * the h kept. Where they are not:
+ * - a trial 1/h below about 2^-1022 makes the h kept huge or inf and its
+ *   1/h subnormal or 0: q moves by a few 2^-1074 at most, or becomes 0
+ *   (or inf times 0: NaN, which a check passes over), and "at least"
+ *   still holds;
+ * - a trial 1/h above about 2^1022 makes the h kept subnormal and its 1/h
+ *   inf or far from the trial's: q grows (or 0 times inf: NaN), and "at
+ *   least" still holds, but "below" may not.
+ * So "covers" (surely_at_least) is exact for every input, and the kept
+ * width always covers the h kept; "does not narrow" (surely_below) can
+ * be wrong only with an h kept below about 2^-1022, and then keeps a
+ * width wider than the smallest: a cost, with the same sums. */
+enum { DENSITY_KEPT_MARGIN = 4096 };
+
+static int surely_at_least(double q_trial, double support) {
+  return q_trial >= support * (1.0 + DENSITY_KEPT_MARGIN * DBL_EPSILON);
+}
+
+static int surely_below(double q_trial, double support) {
+  return q_trial < support * (1.0 - DENSITY_KEPT_MARGIN * DBL_EPSILON);
+}
+
 /* Particles [from, to), whose stencils [i - K, i + K] lie inside [0, n):
  * one loop vectorised across particles (with K a constant, the stencil
  * unrolls), as density_stencil with the distances from the gaps: x_i -
@@ -126,10 +153,11 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
   double(*restrict gap)[DENSITY_GAPS] = blk->gap; /* read only */
   const int s = blk->start, offset = K - s;
   double q_far = HUGE_VAL; /* the least q of the offsets given f_far */
-  double q_edge = HUGE_VAL; /* ... of the offsets -K and K */
+  double q_edge = HUGE_VAL; /* the least room q for K - 1 (edge_q) */
 #pragma omp simd reduction(min : q_far, q_edge)
   for (int i = from; i < to; i++) {
     double total = 0.0;
+    double q_left = 0.0; /* q at k = -K */
 #pragma GCC unroll 16
     for (int k = -K; k <= K; k++) {
       if (k == 0) {
@@ -139,8 +167,12 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
       const double r =
           k < 0 ? gap[-k - 1][i + k + offset] : gap[k - 1][i + offset];
       const double q = r * hinv[i - s];
-      if (keep && (k == -K || k == K))
-        q_edge = q < q_edge ? q : q_edge;
+      if (keep && k == -K)
+        q_left = q;
+      if (keep && k == K) {
+        const double room_q = q_left < q ? q_left : q;
+        q_edge = room_q < q_edge ? room_q : q_edge;
+      }
       if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
         q_far = q < q_far ? q : q_far;
         total += m[i + k] * f_far(q);
@@ -149,8 +181,9 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
       }
     }
     sum[i - s] = total;
-    if (keep)
+    if (keep) {
       density_keep(hinv, h_kept, hinv_kept, i - s);
+    }
   }
   if (keep) {
     blk->kept_from = from - s;
@@ -319,19 +352,6 @@ static int density_cover(const struct particles *p, struct density_block *blk) {
     return -1;
   density_set_width(p, blk, width);
   return 0;
-}
-
-/* The 1/h kept is 1 / (1 / (the trial 1/h)), the trial's to two rounding
- * errors, and a q of it one more: a q of the trial h this far from the
- * support (relative) is on the same side of it for the h kept. */
-enum { DENSITY_KEPT_MARGIN_ULPS = 4096 };
-
-static int surely_at_least(double q_trial, double support) {
-  return q_trial >= support * (1.0 + DENSITY_KEPT_MARGIN_ULPS * DBL_EPSILON);
-}
-
-static int surely_below(double q_trial, double support) {
-  return q_trial < support * (1.0 - DENSITY_KEPT_MARGIN_ULPS * DBL_EPSILON);
 }
 
 /* The smallest width that covers the block for the 1/h kept (the pair

@@ -1,6 +1,7 @@
 """The host probes of scripts/bench.py read their programs' output: the
-lines that scripts/clock_probe.c and scripts/fp_throughput.c print, and a
-clear error for output they do not recognise. (make bench itself is never
+lines that scripts/clock_probe.c and scripts/fp_throughput.c print, a
+clear error for output they do not recognise, and a failing program's
+own message. (make bench itself is never
 run by the tests: nothing here is timed.)"""
 
 from __future__ import annotations
@@ -27,12 +28,21 @@ def test_fp_probe_reads_work_ratio():
     assert probe("fp_two_thread_work").read(FP_LINE) == 1.79
 
 
-@pytest.mark.parametrize("key", ["clock_ns_per_add", "fp_two_thread_work"])
-def test_probe_rejects_other_output(key):
+@pytest.mark.parametrize("key, other", [("clock_ns_per_add", FP_LINE),
+                                        ("fp_two_thread_work", CLOCK_LINE)])
+def test_probe_rejects_other_output(key, other):
     with pytest.raises(ValueError):
-        probe(key).read("fp_throughput: ran on 1 and 1 threads, not 1 and 2\n")
+        probe(key).read(other)
 
 
 def test_each_probe_has_its_own_option_and_key():
     assert len({p.option for p in bench.PROBES}) == len(bench.PROBES)
     assert len({p.key for p in bench.PROBES}) == len(bench.PROBES)
+
+
+def test_probe_failure_reports_its_stderr(tmp_path):
+    failing = tmp_path / "probe"
+    failing.write_text("#!/bin/sh\necho 'ran on 1 and 1 threads' >&2\nexit 1\n")
+    failing.chmod(0o755)
+    with pytest.raises(RuntimeError, match="ran on 1 and 1 threads"):
+        bench.run_probe(probe("fp_two_thread_work"), failing)
