@@ -181,9 +181,8 @@ KERNEL_INLINE double density_interior(kernel_shape f, kernel_shape f_far,
       }
     }
     sum[i - s] = total;
-    if (keep) {
+    if (keep)
       density_keep(hinv, h_kept, hinv_kept, i - s);
-    }
   }
   if (keep) {
     blk->kept_from = from - s;
@@ -343,7 +342,7 @@ static int density_width_for(const struct particles *p,
 static int density_cover(const struct particles *p, struct density_block *blk) {
   const int len = blk->end - blk->start;
   const double least = stencil_room_least_q(blk->room, blk->hinv, len);
-  if (!(least < p->support)) {
+  if (stencil_q_covers(least, p->support)) {
     blk->room_q = least;
     return 0;
   }
@@ -359,8 +358,8 @@ static int density_cover(const struct particles *p, struct density_block *blk) {
  * iteration covers its trial h, which the h kept may differ from in the
  * last bit: checked again with the room already measured, unless the
  * last check's least q was clear of the support. Then one less is tried,
- * unless an interior particle's q at the offsets +-width (edge_q, for the
- * trial h) was clearly short of the support. */
+ * unless an interior particle's room q for it (edge_q, for the trial h)
+ * was clearly short of the support. */
 static int density_kept_width(const struct particles *p,
                               struct density_block *blk,
                               const double *hinv_kept) {

@@ -38,7 +38,7 @@ double stencil_room_least_q(const double *room, const double *hinv, int len) {
 
 int stencil_room_covers(const double *room, const double *hinv, int len,
                         double support) {
-  return !(stencil_room_least_q(room, hinv, len) < support);
+  return stencil_q_covers(stencil_room_least_q(room, hinv, len), support);
 }
 
 static int covers(const double *x, int n, int start, int end,

@@ -52,6 +52,12 @@ void stencil_room(const double *x, int n, int start, int end, int K,
  * over; HUGE_VAL if there is none). */
 double stencil_room_least_q(const double *room, const double *hinv, int len);
 
+/* 1 if the least q of a stencil_room_least_q covers: not below the
+ * support (a NaN q, passed over, is not). */
+static inline int stencil_q_covers(double least_q, double support) {
+  return !(least_q < support);
+}
+
 /* 1 if room[b] * hinv[b] >= support for every b in [0, len). */
 int stencil_room_covers(const double *room, const double *hinv, int len,
                         double support);
