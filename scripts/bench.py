@@ -130,11 +130,6 @@ PROBES = (
 )
 
 
-def option_dest(option: str) -> str:
-    """argparse's attribute for a long option: --clock-probe -> clock_probe."""
-    return option.lstrip("-").replace("-", "_")
-
-
 def run_probe(probe: Probe, program: Path) -> float:
     env = dict(os.environ, **dict(probe.env))
     done = subprocess.run([str(program)], capture_output=True, text=True, timeout=120,
@@ -268,7 +263,8 @@ def main(argv: list[str] | None = None) -> int:
                         choices=["default", "passive", "active"],
                         help="OpenMP wait policies of the 2-thread runs")
     for probe in PROBES:
-        parser.add_argument(probe.option, type=Path, default=None, help=probe.help)
+        parser.add_argument(probe.option, dest=probe.key, metavar="PROGRAM", type=Path,
+                            default=None, help=probe.help)
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
     if args.repeats < 1:
@@ -279,7 +275,7 @@ def main(argv: list[str] | None = None) -> int:
     sizes = list(dict.fromkeys(int(s) for s in args.sizes))
     probes = {}
     for probe in PROBES:
-        program = getattr(args, option_dest(probe.option))
+        program = getattr(args, probe.key)
         if program is None:
             continue
         if not os.access(program, os.X_OK):
