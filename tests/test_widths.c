@@ -38,13 +38,18 @@
 #include <float.h>
 #include <math.h>
 
+/* The smallest width that covers block b for the h kept, from scratch. */
+static int smallest_width(const struct particles *p, int b) {
+  const int start = b * STENCIL_BLOCK, end = stencil_block_stop(p->n, b);
+  return stencil_half_width(p->x, p->n, start, end, p->hinv + start,
+                            p->support, 0);
+}
+
 /* 1 if every block's kept width is in [the smallest that covers it,
  * widest]. */
 static int widths_cover(const struct particles *p, int widest) {
   for (int b = 0; b < stencil_blocks(p->n); b++) {
-    const int start = b * STENCIL_BLOCK, end = stencil_block_stop(p->n, b);
-    const int smallest = stencil_half_width(p->x, p->n, start, end,
-                                            p->hinv + start, p->support, 0);
+    const int smallest = smallest_width(p, b);
     if (p->gather_width[b] < smallest || p->gather_width[b] > widest) {
       printf("  block %d: kept width %d, smallest covering %d, widest %d\n",
              b, p->gather_width[b], smallest, widest);
@@ -57,9 +62,7 @@ static int widths_cover(const struct particles *p, int widest) {
 /* 1 if every block's kept width is the smallest that covers it. */
 static int widths_smallest(const struct particles *p) {
   for (int b = 0; b < stencil_blocks(p->n); b++) {
-    const int start = b * STENCIL_BLOCK, end = stencil_block_stop(p->n, b);
-    const int smallest = stencil_half_width(p->x, p->n, start, end,
-                                            p->hinv + start, p->support, 0);
+    const int smallest = smallest_width(p, b);
     if (p->gather_width[b] != smallest) {
       printf("  block %d: kept width %d, smallest covering %d\n", b,
              p->gather_width[b], smallest);
