@@ -131,6 +131,86 @@ int derivs_share_end(const struct params *par, struct particles *p,
   return 1;
 }
 
+static void set_abandoned(const struct derivs_sweep *sweep) {
+#pragma omp atomic write
+  *sweep->abandoned = 1;
+}
+
+static int pair_abandoned(const struct derivs_sweep *sweep) {
+  int abandoned;
+#pragma omp atomic read
+  abandoned = *sweep->abandoned;
+  return abandoned;
+}
+
+/* A side's sweep from its first block `first` in direction step (+1 or
+ * -1), the pair loop one block behind the density, until ahead says the
+ * block beyond is the other side's (or there is none): returns the side's
+ * last block, whose density is not done, nor its pair loop or the one
+ * before it. *abandoned is set if the sweep was abandoned. */
+static int sweep_side(const struct params *par, struct particles *p,
+                      enum force_store store,
+                      const struct derivs_sweep *sweep, int first, int step,
+                      int *abandoned) {
+  const int nblocks = stencil_blocks(p->n);
+  for (int b = first;; b += step) {
+    const int c = b + step;
+    const int ahead = c >= 0 && c < nblocks
+                          ? sweep->ahead(sweep->ahead_ctx, c)
+                          : DERIVS_AHEAD_MET;
+    if (ahead == DERIVS_AHEAD_MET)
+      return b;
+    if (ahead != DERIVS_AHEAD_READY || sweep_density(par, p, b, sweep) != 0) {
+      *abandoned = 1;
+      return b;
+    }
+    if (b != first)
+      sweep_force(par, p, b - step, store, sweep);
+  }
+}
+
+/* Nonzero if x is out of order across the seam beside a side's last
+ * block `last` (the other side's block is last + step, if there is one). */
+static int seam_out_of_order(const struct particles *p, int last, int step) {
+  const int seam = (step > 0 ? last + 1 : last) * STENCIL_BLOCK;
+  return seam > 0 && seam < p->n && p->x[seam] < p->x[seam - 1];
+}
+
+int derivs_meet(const struct params *par, struct particles *p,
+                enum force_store store, const struct derivs_sweep *sweep,
+                int side) {
+  assert(sweep->max_width < STENCIL_BLOCK && sweep->abandoned);
+  const int nblocks = stencil_blocks(p->n), step = side == 0 ? 1 : -1;
+  const int first = side == 0 ? 0 : nblocks - 1;
+  int abandoned = 0, last = first - step; /* none */
+  if (nblocks > 0) {
+    const int ahead = sweep->ahead(sweep->ahead_ctx, first);
+    if (ahead == DERIVS_AHEAD_READY)
+      last = sweep_side(par, p, store, sweep, first, step, &abandoned);
+    abandoned |= ahead == DERIVS_AHEAD_ABANDON;
+  }
+  const int has_blocks = last != first - step;
+  if (abandoned)
+    set_abandoned(sweep);
+#pragma omp barrier
+  /* x is final on both sides; the flag is only set before the barrier,
+   * and both sides see the same seam: they agree */
+  abandoned = pair_abandoned(sweep);
+  if (!abandoned && has_blocks) {
+    abandoned = seam_out_of_order(p, last, step) ||
+                sweep_density(par, p, last, sweep) != 0;
+    if (abandoned)
+      set_abandoned(sweep);
+    else if (last != first)
+      sweep_force(par, p, last - step, store, sweep);
+  }
+#pragma omp barrier
+  abandoned = abandoned || pair_abandoned(sweep);
+  if (!abandoned && has_blocks)
+    sweep_force(par, p, last, store, sweep);
+  return abandoned;
+}
+
 static void set_kernel(const struct params *par, struct particles *p) {
   p->kernel = par->kernel;
   p->support = kernel_info(par->kernel)->support;

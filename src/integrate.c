@@ -1,4 +1,5 @@
 #include "sph/integrate.h"
+#include "sph/meeting.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
 
@@ -433,8 +434,8 @@ struct finish_as_swept {
   const struct params *par;
   struct particles *p;
   double dt;
-  int end;  /* the share's end */
-  int done; /* the end of the step is done for [start, done) */
+  int end;      /* the share's end (a sweep upwards) */
+  int from, to; /* the end of the step is done for [from, to) */
   double dt_min;
   int healthy;
 };
@@ -442,13 +443,29 @@ struct finish_as_swept {
 static void finish_swept(void *ctx, int b) {
   struct finish_as_swept *f = ctx;
   const int n = f->p->n, swept = stencil_block_stop(n, b);
-  while (f->done < f->end) {
-    const int block_end = end_block_stop(n, f->done / END_BLOCK);
+  while (f->to < f->end) {
+    const int block_end = end_block_stop(n, f->to / END_BLOCK);
     const int to = block_end < f->end ? block_end : f->end;
     if (to > swept)
       break;
-    finish_share(f->par, f->p, f->dt, f->done, to, &f->dt_min, &f->healthy);
-    f->done = to;
+    finish_share(f->par, f->p, f->dt, f->to, to, &f->dt_min, &f->healthy);
+    f->to = to;
+  }
+}
+
+/* finish_swept for a sweep downwards, from the last particle: each end
+ * block once the pair loop of its first stencil block is done (the part
+ * of the end block at the seam is left for after the sweep). */
+static void finish_swept_down(void *ctx, int b) {
+  struct finish_as_swept *f = ctx;
+  const int swept = b * STENCIL_BLOCK; /* the pair loops of [swept, n) */
+  while (f->from > 0) {
+    const int from = (f->from - 1) / END_BLOCK * END_BLOCK;
+    if (from < swept)
+      break;
+    finish_share(f->par, f->p, f->dt, from, f->from, &f->dt_min,
+                 &f->healthy);
+    f->from = from;
   }
 }
 
@@ -468,7 +485,7 @@ static int sweep_share(const struct params *par, struct particles *p,
                        struct share_predictor *predictor, int start, int end,
                        double begun, double *busy, double *dt_min,
                        int *healthy) {
-  struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
+  struct finish_as_swept f = {par, p, dt, end, start, start, HUGE_VAL, 1};
   const struct derivs_sweep sweep = {.rho_first = p->rho_last,
                                      .max_width = SWEEP_MAX_WIDTH,
                                      .ahead = predict_up_to,
@@ -478,8 +495,8 @@ static int sweep_share(const struct params *par, struct particles *p,
   if (derivs_share(par, p, store, &p->shares, &sweep) != 0)
     return 1;
   *busy = parallel_seconds() - begun;
-  if (f.done < end)
-    finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
+  if (f.to < end)
+    finish_share(par, p, dt, f.to, end, &f.dt_min, &f.healthy);
   *dt_min = f.dt_min;
   *healthy = f.healthy;
   return 0;
@@ -561,6 +578,171 @@ static int step_by_shares(const struct params *par, struct particles *p,
   return 0;
 }
 
+/* The predictor of one side of a meeting (meeting.h, derivs_meet): the
+ * blocks the side takes, each predicted when the sweep asks for it (one
+ * block ahead of the density), with the order of x checked within it and
+ * with the side's block before it (the seam is checked by derivs_meet).
+ * A block is predicted only by the side that took it. */
+struct side_predictor {
+  struct particles *p;
+  double dt;
+  int evolve_u, evolve_alpha;
+  struct meeting *meeting;
+  int side;
+  int taken;     /* the side's blocks, counted from its end */
+  int predicted; /* of which predicted */
+  int disorder;  /* x is out of order in the side's blocks */
+  int *team_abandoned;
+};
+
+/* The side's k-th block, counted from its end. */
+static int side_block(const struct side_predictor *a, int k) {
+  return a->side == 0 ? k : a->meeting->nblocks - 1 - k;
+}
+
+static void predict_side_block(struct side_predictor *a) {
+  struct particles *const p = a->p;
+  const int b = side_block(a, a->predicted);
+  const int start = block_start(p, b), end = block_start(p, b + 1);
+  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
+  const int after_one = a->predicted > 0; /* the block before it, done */
+  a->disorder |= particles_out_of_order(
+      p, after_one && a->side == 0 ? start - 1 : start,
+      after_one && a->side == 1 ? end + 1 : end);
+  a->predicted++;
+}
+
+/* derivs_meet's ahead: takes block c for the side if it has not yet (or
+ * finds that the other side has it), and predicts it. */
+static int side_ahead(void *ctx, int c) {
+  struct side_predictor *a = ctx;
+  const int k = side_block(a, c); /* its own inverse */
+  while (k >= a->taken) {
+    const int got = meeting_take(a->meeting, a->side, a->taken, 0);
+    if (got == 0)
+      return DERIVS_AHEAD_MET;
+    a->taken += got;
+  }
+  while (a->predicted <= k)
+    predict_side_block(a);
+  int team_abandoned;
+#pragma omp atomic read
+  team_abandoned = *a->team_abandoned;
+  return a->disorder || team_abandoned ? DERIVS_AHEAD_ABANDON
+                                       : DERIVS_AHEAD_READY;
+}
+
+/* When the sweep is abandoned: the side takes all it may of the blocks
+ * left, and predicts all it has taken (once both sides have, every block
+ * is predicted, once). */
+static void side_predict_rest(struct side_predictor *a) {
+  a->taken += meeting_take(a->meeting, a->side, a->taken, 1);
+  while (a->predicted < a->taken)
+    predict_side_block(a);
+}
+
+/* A side's derivs (5) in the meeting, with the predictor one block ahead
+ * and the end of the step (6) as each block's pair loop is done, the part
+ * of an end block at the seam last. Returns 0, or 1 if the sweep was
+ * abandoned. */
+static int meet_side(const struct params *par, struct particles *p,
+                     double dt, enum force_store store,
+                     struct side_predictor *predictor, double *dt_min,
+                     int *healthy) {
+  const int n = p->n, up = predictor->side == 0;
+  struct finish_as_swept f = {par, p, dt, n, up ? 0 : n, up ? 0 : n,
+                              HUGE_VAL, 1};
+  const struct derivs_sweep sweep = {
+      .rho_first = p->rho_last,
+      .max_width = SWEEP_MAX_WIDTH,
+      .ahead = side_ahead,
+      .ahead_ctx = predictor,
+      .after = up ? finish_swept : finish_swept_down,
+      .after_ctx = &f,
+      .abandoned = predictor->team_abandoned};
+  if (derivs_meet(par, p, store, &sweep, predictor->side) != 0)
+    return 1;
+  const int seam = block_start(
+      p, meeting_seam(predictor->meeting, predictor->side, predictor->taken));
+  if (up && f.to < seam)
+    finish_share(par, p, dt, f.to, seam, &f.dt_min, &f.healthy);
+  if (!up && f.from > seam)
+    finish_share(par, p, dt, seam, f.from, &f.dt_min, &f.healthy);
+  *dt_min = f.dt_min;
+  *healthy = f.healthy;
+  return 0;
+}
+
+/* The cut at which a pair (or one thread) met, as a struct shares: for
+ * finish_checks, and kept in p->shares (held there for tests). */
+static struct shares met_at(const struct shares *kept, int nblocks,
+                            int team, int seam) {
+  struct shares s = *kept;
+  s.team = team;
+  s.nblocks = nblocks;
+  s.cut[0] = 0;
+  s.cut[1] = team == 2 ? seam : nblocks;
+  s.cut[team] = nblocks;
+  return s;
+}
+
+/* The seam held in p->shares for a pair (tests), or -1. */
+static int held_seam(const struct shares *s, int nblocks) {
+  return s->held && s->team == 2 && s->nblocks == nblocks ? s->cut[1] : -1;
+}
+
+/* The whole step in one parallel region of one or two threads, which
+ * sweep towards each other (derivs_meet) taking blocks as they go
+ * (meeting.h): the faster takes more of them in the step itself, and
+ * they meet at whatever block their speeds bring them to. A step's
+ * threads so meet four times: the start, the two barriers at the seam,
+ * the end. The density writes p->rho while the last step's rho, its
+ * first guess of (7), is kept in p->rho_last; no stencil is wider than
+ * SWEEP_MAX_WIDTH. If x comes out of order, or a stencil must be wider,
+ * the sweep is abandoned: the rest is predicted, p->rho is the last
+ * step's again, and 1 is returned (the caller sorts and does derivs
+ * again: the same numbers as if the sweep had not begun). Else 0, with
+ * *checks filled, and the seam in p->shares. */
+static int step_by_meeting(const struct params *par, struct particles *p,
+                           double dt, enum force_store store,
+                           struct step_checks *checks) {
+  const int n = p->n, nblocks = stencil_blocks(n);
+  struct meeting meeting;
+  meeting_start(&meeting, nblocks, held_seam(&p->shares, nblocks));
+  double dt_min = HUGE_VAL;
+  int healthy = 1, team = 1, team_abandoned = 0, seam = nblocks;
+  swap_arrays(&p->rho, &p->rho_last);
+#pragma omp parallel reduction(min : dt_min) reduction(&& : healthy) \
+    if (n >= PARALLEL_MIN_PARTICLES)
+  {
+    struct side_predictor predictor = {
+        .p = p,
+        .dt = dt,
+        .evolve_u = evolves_u(par),
+        .evolve_alpha = evolves_alpha(par),
+        .meeting = &meeting,
+        .side = parallel_thread(),
+        .taken = 0,
+        .predicted = 0,
+        .disorder = 0,
+        .team_abandoned = &team_abandoned};
+    if (meet_side(par, p, dt, store, &predictor, &dt_min, &healthy) != 0) {
+      side_predict_rest(&predictor);
+    } else if (predictor.side == 0) {
+      team = parallel_threads();
+      seam = meeting_seam(&meeting, 0, predictor.taken);
+    }
+  }
+  if (team_abandoned) {
+    swap_arrays(&p->rho, &p->rho_last);
+    return 1;
+  }
+  end_swap(par, p);
+  p->shares = met_at(&p->shares, nblocks, team, seam);
+  *checks = finish_checks(par, p, &p->shares, team, dt_min, healthy);
+  return 0;
+}
+
 /* Whether the step is to try the one region: derivs_prepare_shares, and
  * the last step's stencils (each block's first guess) no wider than the
  * region's. A region abandoned for a wide stencil does the step twice:
@@ -581,7 +763,9 @@ int integrate_step_checked(const struct params *par,
   const int evolve_alpha = evolves_alpha(par);
   swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
   if (one_region(par, prob, p, store)) {
-    if (step_by_shares(par, p, dt, store, checks) == 0)
+    const int pair = p->n < PARALLEL_MIN_PARTICLES || parallel_most_threads() <= 2;
+    if ((pair ? step_by_meeting : step_by_shares)(par, p, dt, store,
+                                                  checks) == 0)
       return 0;
     p->x_in_order = 0; /* predicted, and to be sorted by derivs */
   } else {

@@ -23,6 +23,7 @@ void shares_of(const struct shares *s, int n, int t, int team, int *start,
 
 void shares_reset(struct shares *s, int n, int team) {
   s->team = 0;
+  s->held = 0;
   s->nblocks = stencil_blocks(n);
   if (team < 1 || team > SHARES_MAX_THREADS)
     return;

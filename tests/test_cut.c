@@ -1,10 +1,12 @@
 /* A step's results do not depend on how its one parallel region cuts the
- * particles among the threads (p->shares, shares.h, which moves with the
- * threads' speeds): steps of Sod under cuts skewed towards either end
- * give, bit for bit, the state and the checks (timestep, health, ev.txt
- * sums) of the same steps under the even cut, on 2 and 3 threads; so
- * does a step in which a particle crosses its neighbour at the skewed
- * cut's first boundary (found only by the check across shares, which
+ * particles among the threads (3 threads: p->shares, shares.h, which
+ * moves with the threads' speeds; 2: where the pair's sweeps meet,
+ * meeting.h): steps of Sod under cuts skewed towards either end (for 2
+ * threads, seams held there, at the ends too) give, bit for bit, the
+ * state and the checks (timestep, health, ev.txt sums) of the same steps
+ * under the even cut (2 threads: meeting where they do); so does a step
+ * in which a particle crosses its neighbour at the skewed cut's first
+ * boundary (found only by the check across shares, or at the seam, which
  * then sends the step to the sort). The end of the step runs inside the
  * sweep: v and u after a step must be the corrector (6) of the final
  * accelerations, also when a gather width exceeds a block (a cluster of
@@ -56,10 +58,13 @@ static int same_checks(const struct step_checks *a,
 
 /* steps steps with the cut held at first_share blocks for thread 0 (and
  * the rest even; with empty_second, none for thread 1 and the rest for
- * thread 2 of 3), or even when first_share is 0; the checks of the last.
- * With cross, the particle before block first_share first moves 1.5 gaps
- * to the right in the first step. 0 if a step failed or the region had
- * fewer threads than asked (the cut is then not used). */
+ * thread 2 of 3), or the team's own when first_share is negative (the
+ * even cut for 3 threads; for 2, which meet where their sweeps do); the
+ * checks of the last. With 2 threads the held cut is the pair's seam
+ * (shares.h's held), and must still be after the step. With cross, the
+ * particle before block cross_at first moves 1.5 gaps to the right in
+ * the first step. 0 if a step failed or the region had fewer threads
+ * than asked (the cut is then not used). */
 static int run(struct particles *p, struct step_checks *last, int threads,
                int first_share, int empty_second, int cross_at, int steps) {
   struct params par;
@@ -71,7 +76,8 @@ static int run(struct particles *p, struct step_checks *last, int threads,
   }
   for (int k = 0; k < steps && ok; k++) {
     shares_reset(&p->shares, p->n, threads);
-    if (first_share > 0) {
+    if (first_share >= 0) {
+      p->shares.held = threads == 2;
       p->shares.cut[1] = first_share;
       for (int t = 2; t < threads; t++) /* the rest cut evenly */
         p->shares.cut[t] =
@@ -87,6 +93,8 @@ static int run(struct particles *p, struct step_checks *last, int threads,
      * density: the step is sent back with rho_last as it was */
     const int sent_back = cross_at > 0 && k == 0;
     ok = ok && (sent_back || region_ran(p)) && p->shares.team == threads;
+    ok = ok && (first_share < 0 || threads != 2 || sent_back ||
+                p->shares.cut[1] == first_share);
   }
   return ok;
 }
@@ -96,7 +104,7 @@ static int same_as_even(int threads, int first_share, int empty_second,
   struct particles even, skewed;
   struct step_checks c_even, c_skewed;
   const int cross_at = cross ? first_share : 0;
-  const int ok_even = run(&even, &c_even, threads, 0, 0, cross_at, steps);
+  const int ok_even = run(&even, &c_even, threads, -1, 0, cross_at, steps);
   const int ok_skewed = run(&skewed, &c_skewed, threads, first_share,
                             empty_second, cross_at, steps);
   int ok = ok_even && ok_skewed; /* both set up: both freed below */
@@ -244,13 +252,16 @@ int main(void) {
   const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
   for (int threads = 2; threads <= 3; threads++) {
     sim_set_threads(threads);
-    /* 1-4 blocks: shares of at most two sets of edge blocks */
-    const int firsts[] = {1, 2, 3, 4, 5, nblocks / 3 + 1, nblocks - threads};
+    /* 3 threads, 1-4 blocks: shares of at most two sets of edge blocks;
+     * 2 threads: seams at and beside the ends too */
+    const int firsts[] = {1, 2, 3, 4, 5, nblocks / 3 + 1, nblocks - threads,
+                          0, nblocks - 1, nblocks};
+    const int nfirsts = threads == 2 ? 10 : 7;
     char name[160];
-    for (int k = 0; k < (int)(sizeof firsts / sizeof firsts[0]); k++) {
+    for (int k = 0; k < nfirsts; k++) {
       snprintf(name, sizeof name, "%d threads, thread 0 with %d of %d "
-               "blocks: bitwise the even cut's %d steps", threads,
-               firsts[k], nblocks, STEPS);
+               "blocks: bitwise the %s's %d steps", threads, firsts[k],
+               nblocks, threads == 2 ? "free meeting" : "even cut", STEPS);
       check_true(&t, name, same_as_even(threads, firsts[k], 0, 0, STEPS));
     }
     if (threads == 3) {

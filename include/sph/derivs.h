@@ -40,6 +40,13 @@ struct derivs_sweep {
   void *ahead_ctx;
   void (*after)(void *ctx, int b);
   void *after_ctx;
+  int *abandoned; /* derivs_meet: the pair's flag (atomic), set to abandon */
+};
+/* What ahead returns (derivs_meet's may return all three). */
+enum derivs_ahead {
+  DERIVS_AHEAD_READY = 0,   /* x of block c is final */
+  DERIVS_AHEAD_ABANDON = 1, /* abandon the sweep */
+  DERIVS_AHEAD_MET = 2      /* block c is the other side's */
 };
 
 /* derivs by the threads of a parallel region that the caller opens, for
@@ -68,6 +75,26 @@ int derivs_share(const struct params *par, struct particles *p,
                  const struct derivs_sweep *sweep);
 int derivs_share_end(const struct params *par, struct particles *p,
                      enum force_store store);
+
+/* derivs_share for a pair of threads (or one) that sweep towards each
+ * other, side 0 from the first block upwards and side 1 from the last
+ * downwards (meeting.h), called by each thread of the region as its side
+ * (a thread alone is side 0, and sweeps them all). Before the density of
+ * each block, sweep->ahead for the block beyond it in the side's
+ * direction (and for the side's first block before all): it takes the
+ * block for the side and makes its x final, or says that the other side
+ * has it (DERIVS_AHEAD_MET), or abandons. The side's last block is where
+ * the sides meet: after a barrier (both sides' x then final), the order
+ * of x across the seam is checked, and each side does its last block's
+ * density; after a second barrier, its pair loop. sweep->after as in
+ * derivs_share, in the side's order (so downwards for side 1).
+ * Returns 0, or 1 if the sweep was abandoned by either side (by ahead,
+ * a stencil wider than max_width < STENCIL_BLOCK, or x out of order at
+ * the seam: *sweep->abandoned is then 1); both sides pass both barriers
+ * in any case. */
+int derivs_meet(const struct params *par, struct particles *p,
+                enum force_store store, const struct derivs_sweep *sweep,
+                int side);
 
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this

@@ -15,10 +15,13 @@ static inline int parallel_threads(void) { return omp_get_num_threads(); }
 static inline int parallel_thread(void) { return omp_get_thread_num(); }
 /* Wall-clock seconds from some fixed time (0 without OpenMP). */
 static inline double parallel_seconds(void) { return omp_get_wtime(); }
+/* The most threads a parallel region opened now would have. */
+static inline int parallel_most_threads(void) { return omp_get_max_threads(); }
 #else
 static inline int parallel_threads(void) { return 1; }
 static inline int parallel_thread(void) { return 0; }
 static inline double parallel_seconds(void) { return 0.0; }
+static inline int parallel_most_threads(void) { return 1; }
 #endif
 
 /* Thread t of threads' share [*start, *end) of items [0, n), cut at

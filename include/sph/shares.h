@@ -15,6 +15,7 @@ struct shares {
   int team;    /* the cut is for this many threads; 0: no cut yet */
   int nblocks; /* and for this many stencil blocks */
   int cut[SHARES_MAX_THREADS + 1]; /* thread t: blocks [cut[t], cut[t+1]) */
+  int held; /* tests: a pair of threads meets at cut[1] (integrate.c) */
 };
 
 /* Thread t's particles [*start, *end) of [0, n) in a team of team: by the
