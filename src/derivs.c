@@ -143,37 +143,124 @@ static int pair_abandoned(const struct derivs_sweep *sweep) {
   return abandoned;
 }
 
-/* A side's sweep from its first block `first` in direction step (+1 or
- * -1), the pair loop one block behind the density, until ahead says the
- * block beyond is the other side's (or there is none): returns the side's
- * last block, whose density is not done, nor its pair loop or the one
- * before it. *abandoned is set if the sweep was abandoned. */
-static int sweep_side(const struct params *par, struct particles *p,
-                      enum force_store store,
-                      const struct derivs_sweep *sweep, int first, int step,
-                      int *abandoned) {
+/* Nonzero if x is out of order across either edge of block b (its blocks
+ * beside it must be final). */
+static int edges_out_of_order(const struct particles *p, int b) {
+  const int start = b * STENCIL_BLOCK;
+  const int stop = stencil_block_stop(p->n, b);
+  return (start > 0 && p->x[start] < p->x[start - 1]) ||
+         (stop < p->n && p->x[stop] < p->x[stop - 1]);
+}
+
+/* The density of block b in a meeting, after the check of the order of x
+ * across its edges: nonzero to abandon. */
+static int meet_density(const struct params *par, struct particles *p,
+                        int b, const struct derivs_sweep *sweep) {
+  return edges_out_of_order(p, b) || sweep_density(par, p, b, sweep) != 0;
+}
+
+static int ahead_ready(const struct derivs_sweep *sweep, int c) {
+  return sweep->ahead(sweep->ahead_ctx, c) == DERIVS_AHEAD_READY;
+}
+
+/* Side 0's sweep upwards from block 0, the pair loop one block behind the
+ * density, taking blocks as it goes until the block beyond is side 1's (or
+ * there is none): returns the side's last block, whose density is not
+ * done, nor its pair loop or the one before it (-1: the side has none).
+ * *abandoned is set if the sweep was abandoned. */
+static int sweep_up(const struct params *par, struct particles *p,
+                    enum force_store store, const struct derivs_sweep *sweep,
+                    int *abandoned) {
   const int nblocks = stencil_blocks(p->n);
-  for (int b = first;; b += step) {
-    const int c = b + step;
-    const int ahead = c >= 0 && c < nblocks
-                          ? sweep->ahead(sweep->ahead_ctx, c)
-                          : DERIVS_AHEAD_MET;
-    if (ahead == DERIVS_AHEAD_MET)
+  if (nblocks == 0 || !sweep->reach(sweep->ahead_ctx, 0))
+    return -1;
+  if (!ahead_ready(sweep, 0)) {
+    *abandoned = 1;
+    return 0;
+  }
+  for (int b = 0;; b++) {
+    if (b + 1 == nblocks || !sweep->reach(sweep->ahead_ctx, b + 1))
       return b;
-    if (ahead != DERIVS_AHEAD_READY || sweep_density(par, p, b, sweep) != 0) {
+    if (!ahead_ready(sweep, b + 1) || meet_density(par, p, b, sweep) != 0) {
       *abandoned = 1;
       return b;
     }
-    if (b != first)
-      sweep_force(par, p, b - step, store, sweep);
+    if (b > 0)
+      sweep_force(par, p, b - 1, store, sweep);
   }
 }
 
-/* Nonzero if x is out of order across the seam beside a side's last
- * block `last` (the other side's block is last + step, if there is one). */
-static int seam_out_of_order(const struct particles *p, int last, int step) {
-  const int seam = (step > 0 ? last + 1 : last) * STENCIL_BLOCK;
-  return seam > 0 && seam < p->n && p->x[seam] < p->x[seam - 1];
+/* Whether the pair loop of block b of a chunk can be done, once the
+ * density of b + 1 is: the density of b - 1 is done too (the chunk does
+ * the densities of its blocks from done_from up), or there is no b - 1. */
+static int densities_done(int b, int done_from) {
+  return b - 1 >= done_from || (b == 0 && done_from == 0);
+}
+
+/* One chunk [lo, hi) of side 1, swept upwards. Below it: with below_ready,
+ * block lo - 1's x is final (or lo is 0); else lo - 1 is side 0's, and the
+ * density of lo waits for the seam. Above it, blocks from hi on are done
+ * but the pair loop of hi (pending, if hi is not the last block's end),
+ * done here once the density of hi - 1 is; top_ready: hi - 1's x is final
+ * already. The pair loop of lo (and of lo + 1, if the density of lo waits)
+ * is left for after the chunk. Returns nonzero to abandon. */
+static int sweep_chunk(const struct params *par, struct particles *p,
+                       enum force_store store,
+                       const struct derivs_sweep *sweep, int lo, int hi,
+                       int below_ready, int top_ready) {
+  const int from = below_ready ? lo : lo + 1; /* the densities done here */
+  const int predicted = top_ready ? hi - 1 : hi; /* [predicted, hi) are */
+  if (lo < predicted && !ahead_ready(sweep, lo))
+    return 1;
+  for (int b = lo; b < hi; b++) {
+    if (b + 1 < predicted && !ahead_ready(sweep, b + 1))
+      return 1;
+    if (b < from)
+      continue;
+    if (meet_density(par, p, b, sweep) != 0)
+      return 1;
+    if (b - 1 >= lo && densities_done(b - 1, from))
+      sweep_force(par, p, b - 1, store, sweep);
+  }
+  if (hi - 1 >= lo && hi - 1 >= from && densities_done(hi - 1, from))
+    sweep_force(par, p, hi - 1, store, sweep);
+  if (hi < stencil_blocks(p->n) && hi - 1 >= from)
+    sweep_force(par, p, hi, store, sweep); /* the chunk above's lowest */
+  return 0;
+}
+
+/* Side 1's sweep from the last block down, in chunks of
+ * DERIVS_MEET_CHUNK blocks (on the multiples of it), each swept upwards
+ * (derivs.h says why): before each chunk, the side takes the chunk and
+ * the block below it, and makes that block's x final. Returns the side's
+ * last block (as sweep_up: if it is not block 0, its density and the pair
+ * loops of it and of the block above it are left for the seam; -1: none).
+ */
+static int sweep_down(const struct params *par, struct particles *p,
+                      enum force_store store,
+                      const struct derivs_sweep *sweep, int *abandoned) {
+  const int nblocks = stencil_blocks(p->n);
+  if (nblocks == 0 || !sweep->reach(sweep->ahead_ctx, nblocks - 1))
+    return -1;
+  int hi = nblocks, top_ready = 0;
+  for (;;) {
+    const int floor = (hi - 1) / DERIVS_MEET_CHUNK * DERIVS_MEET_CHUNK;
+    int lo = hi - 1;
+    while (lo > floor && sweep->reach(sweep->ahead_ctx, lo - 1))
+      lo--;
+    const int more =
+        lo == floor && lo > 0 && sweep->reach(sweep->ahead_ctx, lo - 1);
+    if ((more && !ahead_ready(sweep, lo - 1)) ||
+        sweep_chunk(par, p, store, sweep, lo, hi, more || lo == 0,
+                    top_ready) != 0) {
+      *abandoned = 1;
+      return lo;
+    }
+    if (!more)
+      return lo;
+    top_ready = 1; /* and the pair loop of lo waits for the next chunk */
+    hi = lo;
+  }
 }
 
 int derivs_meet(const struct params *par, struct particles *p,
@@ -181,32 +268,27 @@ int derivs_meet(const struct params *par, struct particles *p,
                 int side) {
   assert(sweep->max_width < STENCIL_BLOCK && sweep->abandoned);
   const int nblocks = stencil_blocks(p->n), step = side == 0 ? 1 : -1;
-  const int first = side == 0 ? 0 : nblocks - 1;
-  int abandoned = 0, last = first - step; /* none */
-  if (nblocks > 0) {
-    const int ahead = sweep->ahead(sweep->ahead_ctx, first);
-    if (ahead == DERIVS_AHEAD_READY)
-      last = sweep_side(par, p, store, sweep, first, step, &abandoned);
-    abandoned |= ahead == DERIVS_AHEAD_ABANDON;
-  }
-  const int has_blocks = last != first - step;
+  int abandoned = 0;
+  const int last = side == 0 ? sweep_up(par, p, store, sweep, &abandoned)
+                             : sweep_down(par, p, store, sweep, &abandoned);
+  /* what is left for the seam: side 1's last block is done if it is 0 */
+  const int seam_work = last >= 0 && !(side == 1 && last == 0);
   if (abandoned)
     set_abandoned(sweep);
 #pragma omp barrier
   /* x is final on both sides; the flag is only set before the barrier,
-   * and both sides see the same seam: they agree */
+   * and the seam check is the same on both sides: they agree */
   abandoned = pair_abandoned(sweep);
-  if (!abandoned && has_blocks) {
-    abandoned = seam_out_of_order(p, last, step) ||
-                sweep_density(par, p, last, sweep) != 0;
+  if (!abandoned && seam_work) {
+    abandoned = meet_density(par, p, last, sweep) != 0;
     if (abandoned)
       set_abandoned(sweep);
-    else if (last != first)
+    else if (last - step >= 0 && last - step < nblocks)
       sweep_force(par, p, last - step, store, sweep);
   }
 #pragma omp barrier
   abandoned = abandoned || pair_abandoned(sweep);
-  if (!abandoned && has_blocks)
+  if (!abandoned && seam_work)
     sweep_force(par, p, last, store, sweep);
   return abandoned;
 }

@@ -434,8 +434,8 @@ struct finish_as_swept {
   const struct params *par;
   struct particles *p;
   double dt;
-  int end;      /* the share's end (a sweep upwards) */
-  int from, to; /* the end of the step is done for [from, to) */
+  int end;  /* the share's end */
+  int done; /* the end of the step is done for [start, done) */
   double dt_min;
   int healthy;
 };
@@ -443,29 +443,13 @@ struct finish_as_swept {
 static void finish_swept(void *ctx, int b) {
   struct finish_as_swept *f = ctx;
   const int n = f->p->n, swept = stencil_block_stop(n, b);
-  while (f->to < f->end) {
-    const int block_end = end_block_stop(n, f->to / END_BLOCK);
+  while (f->done < f->end) {
+    const int block_end = end_block_stop(n, f->done / END_BLOCK);
     const int to = block_end < f->end ? block_end : f->end;
     if (to > swept)
       break;
-    finish_share(f->par, f->p, f->dt, f->to, to, &f->dt_min, &f->healthy);
-    f->to = to;
-  }
-}
-
-/* finish_swept for a sweep downwards, from the last particle: each end
- * block once the pair loop of its first stencil block is done (the part
- * of the end block at the seam is left for after the sweep). */
-static void finish_swept_down(void *ctx, int b) {
-  struct finish_as_swept *f = ctx;
-  const int swept = b * STENCIL_BLOCK; /* the pair loops of [swept, n) */
-  while (f->from > 0) {
-    const int from = (f->from - 1) / END_BLOCK * END_BLOCK;
-    if (from < swept)
-      break;
-    finish_share(f->par, f->p, f->dt, from, f->from, &f->dt_min,
-                 &f->healthy);
-    f->from = from;
+    finish_share(f->par, f->p, f->dt, f->done, to, &f->dt_min, &f->healthy);
+    f->done = to;
   }
 }
 
@@ -485,7 +469,7 @@ static int sweep_share(const struct params *par, struct particles *p,
                        struct share_predictor *predictor, int start, int end,
                        double begun, double *busy, double *dt_min,
                        int *healthy) {
-  struct finish_as_swept f = {par, p, dt, end, start, start, HUGE_VAL, 1};
+  struct finish_as_swept f = {par, p, dt, end, start, HUGE_VAL, 1};
   const struct derivs_sweep sweep = {.rho_first = p->rho_last,
                                      .max_width = SWEEP_MAX_WIDTH,
                                      .ahead = predict_up_to,
@@ -495,8 +479,8 @@ static int sweep_share(const struct params *par, struct particles *p,
   if (derivs_share(par, p, store, &p->shares, &sweep) != 0)
     return 1;
   *busy = parallel_seconds() - begun;
-  if (f.to < end)
-    finish_share(par, p, dt, f.to, end, &f.dt_min, &f.healthy);
+  if (f.done < end)
+    finish_share(par, p, dt, f.done, end, &f.dt_min, &f.healthy);
   *dt_min = f.dt_min;
   *healthy = f.healthy;
   return 0;
@@ -579,52 +563,51 @@ static int step_by_shares(const struct params *par, struct particles *p,
 }
 
 /* The predictor of one side of a meeting (meeting.h, derivs_meet): the
- * blocks the side takes, each predicted when the sweep asks for it (one
- * block ahead of the density), with the order of x checked within it and
- * with the side's block before it (the seam is checked by derivs_meet).
- * A block is predicted only by the side that took it. */
+ * side takes blocks as its sweep reaches them, and each is predicted once
+ * the sweep asks for it, with the order of x checked within it (derivs_meet
+ * checks it across blocks). A block is predicted only by the side that
+ * took it, and marked in p->predicted. */
 struct side_predictor {
   struct particles *p;
   double dt;
   int evolve_u, evolve_alpha;
   struct meeting *meeting;
   int side;
-  int taken;     /* the side's blocks, counted from its end */
-  int predicted; /* of which predicted */
-  int disorder;  /* x is out of order in the side's blocks */
+  int taken;    /* the side's blocks, counted from its end */
+  int disorder; /* x is out of order in a block the side predicted */
   int *team_abandoned;
 };
 
-/* The side's k-th block, counted from its end. */
+/* The side's k-th block counted from its end, and the inverse. */
 static int side_block(const struct side_predictor *a, int k) {
   return a->side == 0 ? k : a->meeting->nblocks - 1 - k;
 }
 
-static void predict_side_block(struct side_predictor *a) {
-  struct particles *const p = a->p;
-  const int b = side_block(a, a->predicted);
-  const int start = block_start(p, b), end = block_start(p, b + 1);
-  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
-  const int after_one = a->predicted > 0; /* the block before it, done */
-  a->disorder |= particles_out_of_order(
-      p, after_one && a->side == 0 ? start - 1 : start,
-      after_one && a->side == 1 ? end + 1 : end);
-  a->predicted++;
-}
-
-/* derivs_meet's ahead: takes block c for the side if it has not yet (or
- * finds that the other side has it), and predicts it. */
-static int side_ahead(void *ctx, int c) {
+/* derivs_meet's reach: takes blocks for the side until it has block c. */
+static int side_reach(void *ctx, int c) {
   struct side_predictor *a = ctx;
-  const int k = side_block(a, c); /* its own inverse */
+  const int k = side_block(a, c);
   while (k >= a->taken) {
     const int got = meeting_take(a->meeting, a->side, a->taken, 0);
     if (got == 0)
-      return DERIVS_AHEAD_MET;
+      return 0;
     a->taken += got;
   }
-  while (a->predicted <= k)
-    predict_side_block(a);
+  return 1;
+}
+
+static void predict_side_block(struct side_predictor *a, int b) {
+  struct particles *const p = a->p;
+  const int start = block_start(p, b), end = block_start(p, b + 1);
+  predict_range(p, a->dt, a->evolve_u, a->evolve_alpha, start, end);
+  a->disorder |= particles_out_of_order(p, start, end);
+  p->predicted[b] = 1;
+}
+
+/* derivs_meet's ahead: predicts block c, which the side has taken. */
+static int side_ahead(void *ctx, int c) {
+  struct side_predictor *a = ctx;
+  predict_side_block(a, c);
   int team_abandoned;
 #pragma omp atomic read
   team_abandoned = *a->team_abandoned;
@@ -633,48 +616,51 @@ static int side_ahead(void *ctx, int c) {
 }
 
 /* When the sweep is abandoned: the side takes all it may of the blocks
- * left, and predicts all it has taken (once both sides have, every block
- * is predicted, once). */
+ * left, and predicts those it has taken and not yet predicted (once both
+ * sides have, every block is predicted, once). */
 static void side_predict_rest(struct side_predictor *a) {
   a->taken += meeting_take(a->meeting, a->side, a->taken, 1);
-  while (a->predicted < a->taken)
-    predict_side_block(a);
+  for (int k = 0; k < a->taken; k++)
+    if (!a->p->predicted[side_block(a, k)])
+      predict_side_block(a, side_block(a, k));
 }
 
-/* A side's derivs (5) in the meeting, with the predictor one block ahead
- * and the end of the step (6) as each block's pair loop is done, the part
- * of an end block at the seam last. Returns 0, or 1 if the sweep was
- * abandoned. */
-static int meet_side(const struct params *par, struct particles *p,
-                     double dt, enum force_store store,
-                     struct side_predictor *predictor, double *dt_min,
-                     int *healthy) {
-  const int n = p->n, up = predictor->side == 0;
-  struct finish_as_swept f = {par, p, dt, n, up ? 0 : n, up ? 0 : n,
-                              HUGE_VAL, 1};
-  const struct derivs_sweep sweep = {
-      .rho_first = p->rho_last,
-      .max_width = SWEEP_MAX_WIDTH,
-      .ahead = side_ahead,
-      .ahead_ctx = predictor,
-      .after = up ? finish_swept : finish_swept_down,
-      .after_ctx = &f,
-      .abandoned = predictor->team_abandoned};
-  if (derivs_meet(par, p, store, &sweep, predictor->side) != 0)
-    return 1;
-  const int seam = block_start(
-      p, meeting_seam(predictor->meeting, predictor->side, predictor->taken));
-  if (up && f.to < seam)
-    finish_share(par, p, dt, f.to, seam, &f.dt_min, &f.healthy);
-  if (!up && f.from > seam)
-    finish_share(par, p, dt, seam, f.from, &f.dt_min, &f.healthy);
-  *dt_min = f.dt_min;
-  *healthy = f.healthy;
-  return 0;
+/* The end of the step of each end block once the pair loops of all its
+ * stencil blocks are done, by whichever side does the last of them
+ * (derivs_meet's after): a count per end block, set before the region. */
+struct finish_counted {
+  const struct params *par;
+  struct particles *p;
+  double dt;
+  double dt_min;
+  int healthy;
+};
+
+static void finish_when_done(void *ctx, int b) {
+  struct finish_counted *f = ctx;
+  const int e = b * STENCIL_BLOCK / END_BLOCK;
+  int left;
+#pragma omp atomic capture
+  left = --f->p->pair_loops_left[e];
+  if (left == 0)
+    finish_share(f->par, f->p, f->dt, e * END_BLOCK,
+                 end_block_stop(f->p->n, e), &f->dt_min, &f->healthy);
 }
 
-/* The cut at which a pair (or one thread) met, as a struct shares: for
- * finish_checks, and kept in p->shares (held there for tests). */
+/* Before the region: no block predicted, every end block's pair loops to
+ * do. */
+static void meeting_marks_reset(struct particles *p) {
+  const int nblocks = stencil_blocks(p->n);
+  for (int b = 0; b < nblocks; b++)
+    p->predicted[b] = 0;
+  for (int e = 0; e < end_blocks(p->n); e++) {
+    const int last = stencil_blocks(end_block_stop(p->n, e));
+    p->pair_loops_left[e] = last - e * (END_BLOCK / STENCIL_BLOCK);
+  }
+}
+
+/* The cut at which a pair (or one thread) met, kept in p->shares (and
+ * held there, for tests). */
 static struct shares met_at(const struct shares *kept, int nblocks,
                             int team, int seam) {
   struct shares s = *kept;
@@ -692,23 +678,26 @@ static int held_seam(const struct shares *s, int nblocks) {
 }
 
 /* The whole step in one parallel region of one or two threads, which
- * sweep towards each other (derivs_meet) taking blocks as they go
+ * sweep towards each other (derivs_meet), taking blocks as they go
  * (meeting.h): the faster takes more of them in the step itself, and
  * they meet at whatever block their speeds bring them to. A step's
  * threads so meet four times: the start, the two barriers at the seam,
- * the end. The density writes p->rho while the last step's rho, its
- * first guess of (7), is kept in p->rho_last; no stencil is wider than
- * SWEEP_MAX_WIDTH. If x comes out of order, or a stencil must be wider,
- * the sweep is abandoned: the rest is predicted, p->rho is the last
- * step's again, and 1 is returned (the caller sorts and does derivs
- * again: the same numbers as if the sweep had not begun). Else 0, with
- * *checks filled, and the seam in p->shares. */
+ * the end. The predictor runs one block ahead of the density, and the end
+ * of the step on each end block once all its pair loops are done. The
+ * density writes p->rho while the last step's rho, its first guess of
+ * (7), is kept in p->rho_last; no stencil is wider than SWEEP_MAX_WIDTH.
+ * If x comes out of order, or a stencil must be wider, the sweep is
+ * abandoned: the rest is predicted, p->rho is the last step's again, and
+ * 1 is returned (the caller sorts and does derivs again: the same numbers
+ * as if the sweep had not begun). Else 0, with *checks filled, and the
+ * seam in p->shares. */
 static int step_by_meeting(const struct params *par, struct particles *p,
                            double dt, enum force_store store,
                            struct step_checks *checks) {
   const int n = p->n, nblocks = stencil_blocks(n);
   struct meeting meeting;
   meeting_start(&meeting, nblocks, held_seam(&p->shares, nblocks));
+  meeting_marks_reset(p);
   double dt_min = HUGE_VAL;
   int healthy = 1, team = 1, team_abandoned = 0, seam = nblocks;
   swap_arrays(&p->rho, &p->rho_last);
@@ -723,14 +712,26 @@ static int step_by_meeting(const struct params *par, struct particles *p,
         .meeting = &meeting,
         .side = parallel_thread(),
         .taken = 0,
-        .predicted = 0,
         .disorder = 0,
         .team_abandoned = &team_abandoned};
-    if (meet_side(par, p, dt, store, &predictor, &dt_min, &healthy) != 0) {
+    struct finish_counted f = {par, p, dt, HUGE_VAL, 1};
+    const struct derivs_sweep sweep = {.rho_first = p->rho_last,
+                                       .max_width = SWEEP_MAX_WIDTH,
+                                       .ahead = side_ahead,
+                                       .ahead_ctx = &predictor,
+                                       .after = finish_when_done,
+                                       .after_ctx = &f,
+                                       .reach = side_reach,
+                                       .abandoned = &team_abandoned};
+    if (derivs_meet(par, p, store, &sweep, predictor.side) != 0) {
       side_predict_rest(&predictor);
-    } else if (predictor.side == 0) {
-      team = parallel_threads();
-      seam = meeting_seam(&meeting, 0, predictor.taken);
+    } else {
+      dt_min = f.dt_min;
+      healthy = f.healthy;
+      if (predictor.side == 0) {
+        team = parallel_threads();
+        seam = meeting_seam(&meeting, 0, predictor.taken);
+      }
     }
   }
   if (team_abandoned) {
@@ -739,7 +740,7 @@ static int step_by_meeting(const struct params *par, struct particles *p,
   }
   end_swap(par, p);
   p->shares = met_at(&p->shares, nblocks, team, seam);
-  *checks = finish_checks(par, p, &p->shares, team, dt_min, healthy);
+  *checks = finish_checks(par, p, NULL, 1, dt_min, healthy);
   return 0;
 }
 
@@ -763,7 +764,8 @@ int integrate_step_checked(const struct params *par,
   const int evolve_alpha = evolves_alpha(par);
   swap_rates(p, evolve_alpha); /* the predictor's rates are now a0, ... */
   if (one_region(par, prob, p, store)) {
-    const int pair = p->n < PARALLEL_MIN_PARTICLES || parallel_most_threads() <= 2;
+    const int pair =
+        p->n < PARALLEL_MIN_PARTICLES || parallel_most_threads() <= 2;
     if ((pair ? step_by_meeting : step_by_shares)(par, p, dt, store,
                                                   checks) == 0)
       return 0;

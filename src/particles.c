@@ -39,6 +39,8 @@ static const size_t BLOCK_FIELDS[] = {
     offsetof(struct particles, state_healthy),
     offsetof(struct particles, density_far),
     offsetof(struct particles, pair_far),
+    offsetof(struct particles, predicted),
+    offsetof(struct particles, pair_loops_left),
 };
 static const size_t INT_FIELDS[] = {
     offsetof(struct particles, type),

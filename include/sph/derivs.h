@@ -40,14 +40,14 @@ struct derivs_sweep {
   void *ahead_ctx;
   void (*after)(void *ctx, int b);
   void *after_ctx;
-  int *abandoned; /* derivs_meet: the pair's flag (atomic), set to abandon */
+  /* derivs_meet only: reach(ahead_ctx, c) takes blocks for the side
+   * until it has block c, and returns 1, or 0 if the other side has it;
+   * abandoned is the pair's flag (atomic), set to abandon */
+  int (*reach)(void *ctx, int c);
+  int *abandoned;
 };
-/* What ahead returns (derivs_meet's may return all three). */
-enum derivs_ahead {
-  DERIVS_AHEAD_READY = 0,   /* x of block c is final */
-  DERIVS_AHEAD_ABANDON = 1, /* abandon the sweep */
-  DERIVS_AHEAD_MET = 2      /* block c is the other side's */
-};
+/* What ahead returns. */
+enum derivs_ahead { DERIVS_AHEAD_READY = 0, DERIVS_AHEAD_ABANDON = 1 };
 
 /* derivs by the threads of a parallel region that the caller opens, for
  * particles already in order of x: when there are no ghosts and density
@@ -77,21 +77,27 @@ int derivs_share_end(const struct params *par, struct particles *p,
                      enum force_store store);
 
 /* derivs_share for a pair of threads (or one) that sweep towards each
- * other, side 0 from the first block upwards and side 1 from the last
- * downwards (meeting.h), called by each thread of the region as its side
- * (a thread alone is side 0, and sweeps them all). Before the density of
- * each block, sweep->ahead for the block beyond it in the side's
- * direction (and for the side's first block before all): it takes the
- * block for the side and makes its x final, or says that the other side
- * has it (DERIVS_AHEAD_MET), or abandons. The side's last block is where
- * the sides meet: after a barrier (both sides' x then final), the order
- * of x across the seam is checked, and each side does its last block's
- * density; after a second barrier, its pair loop. sweep->after as in
- * derivs_share, in the side's order (so downwards for side 1).
- * Returns 0, or 1 if the sweep was abandoned by either side (by ahead,
- * a stencil wider than max_width < STENCIL_BLOCK, or x out of order at
- * the seam: *sweep->abandoned is then 1); both sides pass both barriers
- * in any case. */
+ * other, called by each thread of the region as its side (a thread alone
+ * is side 0, and sweeps them all). Side 0 goes from the first block
+ * upwards, the pair loop one block behind the density, as derivs_share.
+ * Side 1 goes from the last block downwards in chunks of
+ * DERIVS_MEET_CHUNK blocks, each swept upwards: block by block downwards,
+ * the step ran 14 % slower on 1 thread at 10^6 (make ab), as memory is
+ * read in short runs each below the last (a loop over 14 arrays in blocks
+ * of 256, descending, took 1.7 times as long as ascending; in runs of 64
+ * blocks, about as long). A chunk's lowest pair loop then waits for the
+ * chunk below. Before a block's x is read, sweep->reach takes it for the
+ * side (each side takes its blocks in order from its end), then
+ * sweep->ahead makes its x final (once per block); the order of x across
+ * a block's edges is checked before its density. Where reach finds the
+ * other side's block, the sides meet: after a barrier (both sides' x then
+ * final), each side does its last block's density, then after a second
+ * barrier its pair loop. sweep->after once per block's pair loop, in no
+ * set order. Returns 0, or 1 if the sweep was abandoned by either side
+ * (by ahead, a stencil wider than max_width < STENCIL_BLOCK, or x out of
+ * order: *sweep->abandoned is then 1); both sides pass both barriers in
+ * any case, and the blocks that were not made final are the callers'. */
+enum { DERIVS_MEET_CHUNK = 64 };
 int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,
                 int side);

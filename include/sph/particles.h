@@ -79,6 +79,12 @@ struct particles {
    * loops of stencils up to 4 wide set it; other blocks keep theirs. */
   int *density_far;
   int *pair_far;
+  /* Live only within a step's one region for one or two threads
+   * (integrate.c): per block, 1 once the predictor has moved it; per block
+   * of DIAG_BLOCK (the first of these entries), its stencil blocks whose
+   * pair loop is still to do. */
+  int *predicted;
+  int *pair_loops_left;
   /* Per block: the timestep's rates of its gas particles (timestep.h),
    * recorded by the pair loop as it makes vsig and a (stored or not). */
   struct timestep_rates *timestep_rates;
