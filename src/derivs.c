@@ -5,6 +5,7 @@
 #include "sph/force.h"
 #include "sph/ghosts.h"
 #include "sph/kernel.h"
+#include "sph/meeting.h"
 #include "sph/neighbours.h"
 #include "sph/parallel.h"
 #include "sph/shares.h"
@@ -163,6 +164,14 @@ static int ahead_ready(const struct derivs_sweep *sweep, int c) {
   return sweep->ahead(sweep->ahead_ctx, c) == DERIVS_AHEAD_READY;
 }
 
+/* Whether side has block c, taking a chunk more if it has not: 0 if the
+ * other side has it. */
+static int side_reaches(struct meeting *m, int side, int c) {
+  if (!meeting_has(m, side, c))
+    (void)meeting_take(m, side, meeting_chunk_up(meeting_left(m)));
+  return meeting_has(m, side, c);
+}
+
 /* Side 0's sweep upwards from block 0, the pair loop one block behind the
  * density, taking blocks as it goes until the block beyond is side 1's (or
  * there is none): returns the side's last block, whose density is not
@@ -170,16 +179,16 @@ static int ahead_ready(const struct derivs_sweep *sweep, int c) {
  * *abandoned is set if the sweep was abandoned. */
 static int sweep_up(const struct params *par, struct particles *p,
                     enum force_store store, const struct derivs_sweep *sweep,
-                    int *abandoned) {
+                    struct meeting *m, int *abandoned) {
   const int nblocks = stencil_blocks(p->n);
-  if (nblocks == 0 || !sweep->reach(sweep->ahead_ctx, 0))
+  if (nblocks == 0 || !side_reaches(m, 0, 0))
     return -1;
   if (!ahead_ready(sweep, 0)) {
     *abandoned = 1;
     return 0;
   }
   for (int b = 0;; b++) {
-    if (b + 1 == nblocks || !sweep->reach(sweep->ahead_ctx, b + 1))
+    if (b + 1 == nblocks || !side_reaches(m, 0, b + 1))
       return b;
     if (!ahead_ready(sweep, b + 1) || meet_density(par, p, b, sweep) != 0) {
       *abandoned = 1;
@@ -229,27 +238,29 @@ static int sweep_chunk(const struct params *par, struct particles *p,
   return 0;
 }
 
-/* Side 1's sweep from the last block down, in chunks of
- * DERIVS_MEET_CHUNK blocks (on the multiples of it), each swept upwards
- * (derivs.h says why): before each chunk, the side takes the chunk and
- * the block below it, and makes that block's x final. Returns the side's
- * last block (as sweep_up: if it is not block 0, its density and the pair
- * loops of it and of the block above it are left for the seam; -1: none).
- */
+/* Side 1's sweep from the last block down, in chunks (meeting_chunk_down,
+ * on multiples of its size), each swept upwards (derivs.h says why):
+ * before each chunk, the side takes it and the block below it, and makes
+ * that block's x final. Returns the side's last block (as sweep_up: if it
+ * is not block 0, its density and the pair loops of it and of the block
+ * above it are left for the seam; -1: none). */
 static int sweep_down(const struct params *par, struct particles *p,
                       enum force_store store,
-                      const struct derivs_sweep *sweep, int *abandoned) {
+                      const struct derivs_sweep *sweep, struct meeting *m,
+                      int *abandoned) {
   const int nblocks = stencil_blocks(p->n);
-  if (nblocks == 0 || !sweep->reach(sweep->ahead_ctx, nblocks - 1))
-    return -1;
   int hi = nblocks, top_ready = 0;
-  for (;;) {
-    const int floor = (hi - 1) / DERIVS_MEET_CHUNK * DERIVS_MEET_CHUNK;
-    int lo = hi - 1;
-    while (lo > floor && sweep->reach(sweep->ahead_ctx, lo - 1))
-      lo--;
-    const int more =
-        lo == floor && lo > 0 && sweep->reach(sweep->ahead_ctx, lo - 1);
+  while (hi > 0) {
+    const int size = meeting_chunk_down(meeting_left(m));
+    const int floor = (hi - 1) / size * size;
+    const int below = floor > 0 ? floor - 1 : 0; /* the block to reach */
+    const int lowest = nblocks - m->taken[1];
+    if (lowest > below)
+      (void)meeting_take(m, 1, lowest - below);
+    if (!meeting_has(m, 1, hi - 1)) /* only at the first: none taken */
+      return -1;
+    const int lo = meeting_has(m, 1, floor) ? floor : nblocks - m->taken[1];
+    const int more = lo > 0 && meeting_has(m, 1, lo - 1);
     if ((more && !ahead_ready(sweep, lo - 1)) ||
         sweep_chunk(par, p, store, sweep, lo, hi, more || lo == 0,
                     top_ready) != 0) {
@@ -261,16 +272,18 @@ static int sweep_down(const struct params *par, struct particles *p,
     top_ready = 1; /* and the pair loop of lo waits for the next chunk */
     hi = lo;
   }
+  return 0;
 }
 
 int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,
-                int side) {
+                struct meeting *m, int side) {
   assert(sweep->max_width < STENCIL_BLOCK && sweep->abandoned);
   const int nblocks = stencil_blocks(p->n), step = side == 0 ? 1 : -1;
   int abandoned = 0;
-  const int last = side == 0 ? sweep_up(par, p, store, sweep, &abandoned)
-                             : sweep_down(par, p, store, sweep, &abandoned);
+  const int last = side == 0
+                       ? sweep_up(par, p, store, sweep, m, &abandoned)
+                       : sweep_down(par, p, store, sweep, m, &abandoned);
   /* what is left for the seam: side 1's last block is done if it is 0 */
   const int seam_work = last >= 0 && !(side == 1 && last == 0);
   if (abandoned)

@@ -573,28 +573,9 @@ struct side_predictor {
   int evolve_u, evolve_alpha;
   struct meeting *meeting;
   int side;
-  int taken;    /* the side's blocks, counted from its end */
   int disorder; /* x is out of order in a block the side predicted */
   int *team_abandoned;
 };
-
-/* The side's k-th block counted from its end, and the inverse. */
-static int side_block(const struct side_predictor *a, int k) {
-  return a->side == 0 ? k : a->meeting->nblocks - 1 - k;
-}
-
-/* derivs_meet's reach: takes blocks for the side until it has block c. */
-static int side_reach(void *ctx, int c) {
-  struct side_predictor *a = ctx;
-  const int k = side_block(a, c);
-  while (k >= a->taken) {
-    const int got = meeting_take(a->meeting, a->side, a->taken, 0);
-    if (got == 0)
-      return 0;
-    a->taken += got;
-  }
-  return 1;
-}
 
 static void predict_side_block(struct side_predictor *a, int b) {
   struct particles *const p = a->p;
@@ -619,10 +600,11 @@ static int side_ahead(void *ctx, int c) {
  * left, and predicts those it has taken and not yet predicted (once both
  * sides have, every block is predicted, once). */
 static void side_predict_rest(struct side_predictor *a) {
-  a->taken += meeting_take(a->meeting, a->side, a->taken, 1);
-  for (int k = 0; k < a->taken; k++)
-    if (!a->p->predicted[side_block(a, k)])
-      predict_side_block(a, side_block(a, k));
+  struct meeting *const m = a->meeting;
+  (void)meeting_take(m, a->side, m->nblocks);
+  for (int b = 0; b < m->nblocks; b++)
+    if (meeting_has(m, a->side, b) && !a->p->predicted[b])
+      predict_side_block(a, b);
 }
 
 /* The end of the step of each end block once the pair loops of all its
@@ -711,7 +693,6 @@ static int step_by_meeting(const struct params *par, struct particles *p,
         .evolve_alpha = evolves_alpha(par),
         .meeting = &meeting,
         .side = parallel_thread(),
-        .taken = 0,
         .disorder = 0,
         .team_abandoned = &team_abandoned};
     struct finish_counted f = {par, p, dt, HUGE_VAL, 1};
@@ -721,16 +702,15 @@ static int step_by_meeting(const struct params *par, struct particles *p,
                                        .ahead_ctx = &predictor,
                                        .after = finish_when_done,
                                        .after_ctx = &f,
-                                       .reach = side_reach,
                                        .abandoned = &team_abandoned};
-    if (derivs_meet(par, p, store, &sweep, predictor.side) != 0) {
+    if (derivs_meet(par, p, store, &sweep, &meeting, predictor.side) != 0) {
       side_predict_rest(&predictor);
     } else {
       dt_min = f.dt_min;
       healthy = f.healthy;
       if (predictor.side == 0) {
         team = parallel_threads();
-        seam = meeting_seam(&meeting, 0, predictor.taken);
+        seam = meeting_seam(&meeting);
       }
     }
   }

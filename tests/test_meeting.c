@@ -1,11 +1,10 @@
 /* The claims of a pair of threads that sweep towards each other
- * (meeting.h): whatever order the two sides ask in, every block goes to
- * exactly one side, side 0's from the first block up and side 1's from
- * the last down, both sides then see the same seam, and a side stops
- * getting blocks only when there are none left; the first chunk is a
- * quarter of the blocks, and they shrink to one as the blocks run out; a
- * held seam is kept exactly; "all" takes what is left. Then the same
- * with two OpenMP threads asking at once, many times over. */
+ * (meeting.h): whatever order the two sides ask in, and for however many
+ * blocks, every block goes to exactly one side, side 0's from the first
+ * block up and side 1's from the last down; a side gets fewer than it
+ * asked for only when the blocks run out; a held seam is kept exactly;
+ * the chunk sizes shrink as the blocks left do. Then the same with two
+ * OpenMP threads asking at once, many times over. */
 #include "sph/meeting.h"
 #include "sph/parallel.h"
 
@@ -14,48 +13,44 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-struct side_state {
-  int taken;
-  int done; /* has got 0 */
-};
+static unsigned next_random(unsigned *state) {
+  *state = *state * 1664525u + 1013904223u;
+  return *state >> 8;
+}
 
-/* One ask by a side; 0 if a grant broke a rule: a grant after a 0, a 0
- * while blocks are left (free meeting), more than a quarter of what is
- * left (and more than one). */
-static int ask(struct meeting *m, struct side_state *s, int side, int all,
-               int free_meeting) {
-  const long left = m->nblocks - m->asked;
-  const int got = meeting_take(m, side, s[side].taken, all);
-  int ok = !(s[side].done && got != 0);
-  if (got == 0)
-    s[side].done = 1;
-  if (free_meeting && !all) {
-    const long most = left > 4 ? left / 4 : 1;
-    ok = ok && (got > 0 || left < 1) && got <= (left > 0 ? most : 0);
-  }
-  s[side].taken += got;
+/* Every block is exactly one side's, side 0 below the seam. */
+static int one_side_each(const struct meeting *m) {
+  int ok = m->taken[0] + m->taken[1] == m->nblocks;
+  for (int b = 0; b < m->nblocks && ok; b++)
+    ok = meeting_has(m, 0, b) != meeting_has(m, 1, b) &&
+         meeting_has(m, 0, b) == (b < meeting_seam(m));
   return ok;
 }
 
-/* Both sides ask, in the order of the random bits of *state (with all
- * asked on the side's ask number all_at, if any) until both have got 0:
- * 1 if the rules held, the counts cover nblocks, and both sides see the
- * seam (want_seam if >= 0). */
-static int interleaving(int nblocks, int seam, unsigned *state, int all_at,
+/* Both sides ask for random numbers of blocks (1-70, or all) in a random
+ * order until both have got fewer than they asked for: 1 if no grant
+ * broke the rules (short only when none were left, or the side's most
+ * was reached; nothing after a short one), every block went to one side,
+ * and the seam is want_seam (if >= 0). */
+static int interleaving(int nblocks, int seam, unsigned *state,
                         int want_seam) {
   struct meeting m;
   meeting_start(&m, nblocks, seam);
-  struct side_state s[2] = {{0, 0}, {0, 0}};
-  int ok = 1, asks[2] = {0, 0};
-  while (!(s[0].done && s[1].done)) {
-    *state = *state * 1664525u + 1013904223u;
-    const int side = s[0].done ? 1 : s[1].done ? 0 : (int)(*state >> 31);
-    ok = ask(&m, s, side, asks[side]++ == all_at, seam < 0) && ok;
+  int done[2] = {0, 0}, ok = 1;
+  while (!(done[0] && done[1])) {
+    const int side = done[0] ? 1 : done[1] ? 0 : (int)(next_random(state) & 1);
+    const int want = next_random(state) % 8 == 0
+                         ? nblocks
+                         : 1 + (int)(next_random(state) % 70);
+    const int left = meeting_left(&m);
+    const int room = m.most[side] - m.taken[side];
+    const int got = meeting_take(&m, side, want);
+    const int expected = want < left ? want : left;
+    ok = ok && got == (expected < room ? expected : room);
+    done[side] = got < want;
   }
-  const int seam0 = meeting_seam(&m, 0, s[0].taken);
-  const int seam1 = meeting_seam(&m, 1, s[1].taken);
-  return ok && s[0].taken + s[1].taken == nblocks && seam0 == seam1 &&
-         (want_seam < 0 || seam0 == want_seam);
+  return ok && one_side_each(&m) &&
+         (want_seam < 0 || meeting_seam(&m) == want_seam);
 }
 
 static void sequential(struct check_tally *t) {
@@ -64,78 +59,77 @@ static void sequential(struct check_tally *t) {
   unsigned state = 2026u;
   int ok = 1;
   for (int k = 0; k < NSIZES; k++)
-    for (int r = 0; r < 200; r++)
-      ok = ok && interleaving(sizes[k], -1, &state, -1, -1);
-  check_true(t, "free meeting, 0-3907 blocks, 200 random orders each: "
-                "every block to one side, one seam, chunks <= 1/4 of left",
+    for (int r = 0; r < 300; r++)
+      ok = ok && interleaving(sizes[k], -1, &state, -1);
+  check_true(t, "free meeting, 0-3907 blocks, 300 random orders and sizes "
+                "each: every block to one side, grants short only at the end",
              ok);
   ok = 1;
   for (int k = 0; k < NSIZES; k++)
     for (int seam = 0; seam <= sizes[k]; seam += 1 + sizes[k] / 50)
       for (int r = 0; r < 20; r++)
-        ok = ok && interleaving(sizes[k], seam, &state, -1, seam);
+        ok = ok && interleaving(sizes[k], seam, &state, seam);
   check_true(t, "held seams 0..nblocks, random orders: side 0 gets "
                 "exactly [0, seam)",
              ok);
-  ok = 1;
-  for (int k = 0; k < NSIZES; k++)
-    for (int at = 0; at < 6; at++)
-      for (int r = 0; r < 20; r++)
-        ok = ok && interleaving(sizes[k], -1, &state, at, -1) &&
-             interleaving(sizes[k], sizes[k] / 3, &state, at, sizes[k] / 3);
-  check_true(t, "\"all\" asked at any point (abandoned): still every "
-                "block to one side, and a held seam kept",
-             ok);
 
   struct meeting m;
-  meeting_start(&m, 1000, -1);
-  const int first = meeting_take(&m, 0, 0, 0);
-  const int second = meeting_take(&m, 1, 0, 0);
-  const int rest = meeting_take(&m, 0, first, 1);
-  check_true(t, "1000 blocks: chunks of 250, then 187 (a quarter of "
-                "750), then all the 563 left",
-             first == 250 && second == 187 && rest == 563 &&
-                 meeting_take(&m, 1, second, 0) == 0);
-  meeting_start(&m, 10, -1);
-  int one_side = 0, asks = 0, got;
-  while ((got = meeting_take(&m, 0, one_side, 0)) > 0) {
-    one_side += got;
-    asks++;
-  }
-  check_true(t, "one side alone takes all 10 blocks (2, 2, 1, ... asks: "
-                "shrinking chunks)",
-             one_side == 10 && asks == 8);
+  meeting_start(&m, 100, -1);
+  const int a = meeting_take(&m, 1, 30), b = meeting_take(&m, 0, 60);
+  const int c = meeting_take(&m, 1, 30), d = meeting_take(&m, 0, 5);
+  check_true(t, "100 blocks: side 1 30, side 0 60, side 1 gets the 10 "
+                "left of 30, then side 0 none; seam at 60",
+             a == 30 && b == 60 && c == 10 && d == 0 && one_side_each(&m) &&
+                 meeting_seam(&m) == 60 && meeting_has(&m, 1, 99) &&
+                 meeting_has(&m, 1, 60) && !meeting_has(&m, 1, 59));
+
+  const int up_left[] = {0, 3, 4, 7, 8, 100, 256, 257, 10000};
+  const int up_want[] = {1, 1, 1, 1, 2, 25, 64, 64, 64};
+  const int down_left[] = {0, 15, 16, 63, 64, 255, 256, 10000};
+  const int down_want[] = {1, 1, 4, 4, 16, 16, 64, 64};
+  ok = 1;
+  for (int k = 0; k < 9; k++)
+    ok = ok && meeting_chunk_up(up_left[k]) == up_want[k];
+  for (int k = 0; k < 8; k++)
+    ok = ok && meeting_chunk_down(down_left[k]) == down_want[k];
+  check_true(t, "chunks: side 0 a quarter of those left (1-64), side 1 64, "
+                "16, 4, 1 as fewer than 4 times as many are left",
+             ok);
 }
 
-/* Two threads take blocks at once, each marking the blocks it got (side
- * 0 with 1, side 1 with 2): every block marked once, by side 0 below the
- * seam and side 1 above it, and both see the same seam. */
-static int concurrent_round(int nblocks, int seam, int *marks) {
+/* Two threads take random chunks at once, each marking the blocks it got
+ * (side 0 with 1, side 1 with 2): every block marked once, by side 0
+ * below the seam and side 1 above it. */
+static int concurrent_round(int nblocks, int seam, int *marks,
+                            unsigned seed) {
   struct meeting m;
   meeting_start(&m, nblocks, seam);
   for (int b = 0; b < nblocks; b++)
     marks[b] = 0;
-  int seams[2] = {-1, -1}, threads = 1;
+  int threads = 1;
 #pragma omp parallel num_threads(2)
   {
     const int side = parallel_thread();
 #pragma omp single
     threads = parallel_threads();
-    int taken = 0, got;
-    while ((got = meeting_take(&m, side, taken, 0)) > 0) {
-      for (int k = taken; k < taken + got; k++) {
+    unsigned state = seed + 7u * (unsigned)side;
+    for (;;) {
+      const int want = 1 + (int)(next_random(&state) % 70);
+      const int before = m.taken[side], got = meeting_take(&m, side, want);
+      for (int k = before; k < before + got; k++) {
         const int b = side == 0 ? k : nblocks - 1 - k;
 #pragma omp atomic update
         marks[b] += 1 + side;
       }
-      taken += got;
+      if (got < want)
+        break;
     }
-    seams[side] = meeting_seam(&m, side, taken);
   }
-  int ok = threads == 1 ? seams[0] == nblocks : seams[0] == seams[1];
-  for (int b = 0; b < nblocks && ok; b++) /* side 0's 1, side 1's 2 */
-    ok = marks[b] == (b < seams[0] ? 1 : 2);
-  return ok && (seam < 0 || threads == 1 || seams[0] == seam);
+  const int meet = meeting_seam(&m);
+  int ok = threads == 2; /* OpenMP gave the region both threads */
+  for (int b = 0; b < nblocks && ok; b++)
+    ok = marks[b] == (b < meet ? 1 : 2);
+  return ok && one_side_each(&m) && (seam < 0 || meet == seam);
 }
 
 static void concurrent(struct check_tally *t) {
@@ -143,12 +137,12 @@ static void concurrent(struct check_tally *t) {
   int *marks = malloc(NBLOCKS * sizeof *marks);
   int ok = marks != NULL;
   for (int r = 0; r < ROUNDS && ok; r++)
-    ok = concurrent_round(NBLOCKS, -1, marks) &&
-         concurrent_round(1 + r % 7, -1, marks) &&
-         concurrent_round(NBLOCKS, r % (NBLOCKS + 1), marks);
+    ok = concurrent_round(NBLOCKS, -1, marks, (unsigned)r) &&
+         concurrent_round(1 + r % 7, -1, marks, (unsigned)r) &&
+         concurrent_round(NBLOCKS, r % (NBLOCKS + 1), marks, (unsigned)r);
   free(marks);
   check_true(t, "2 threads at once, 2000 rounds of 3907 blocks, 1-7 "
-                "blocks, and held seams: every block to one side, one seam",
+                "blocks, and held seams: every block to one side",
              ok);
 }
 

@@ -40,11 +40,7 @@ struct derivs_sweep {
   void *ahead_ctx;
   void (*after)(void *ctx, int b);
   void *after_ctx;
-  /* derivs_meet only: reach(ahead_ctx, c) takes blocks for the side
-   * until it has block c, and returns 1, or 0 if the other side has it;
-   * abandoned is the pair's flag (atomic), set to abandon */
-  int (*reach)(void *ctx, int c);
-  int *abandoned;
+  int *abandoned; /* derivs_meet: the pair's flag (atomic), set to abandon */
 };
 /* What ahead returns. */
 enum derivs_ahead { DERIVS_AHEAD_READY = 0, DERIVS_AHEAD_ABANDON = 1 };
@@ -77,30 +73,30 @@ int derivs_share_end(const struct params *par, struct particles *p,
                      enum force_store store);
 
 /* derivs_share for a pair of threads (or one) that sweep towards each
- * other, called by each thread of the region as its side (a thread alone
- * is side 0, and sweeps them all). Side 0 goes from the first block
- * upwards, the pair loop one block behind the density, as derivs_share.
- * Side 1 goes from the last block downwards in chunks of
- * DERIVS_MEET_CHUNK blocks, each swept upwards: block by block downwards,
- * the step ran 14 % slower on 1 thread at 10^6 (make ab), as memory is
- * read in short runs each below the last (a loop over 14 arrays in blocks
- * of 256, descending, took 1.7 times as long as ascending; in runs of 64
- * blocks, about as long). A chunk's lowest pair loop then waits for the
- * chunk below. Before a block's x is read, sweep->reach takes it for the
- * side (each side takes its blocks in order from its end), then
- * sweep->ahead makes its x final (once per block); the order of x across
- * a block's edges is checked before its density. Where reach finds the
- * other side's block, the sides meet: after a barrier (both sides' x then
- * final), each side does its last block's density, then after a second
- * barrier its pair loop. sweep->after once per block's pair loop, in no
- * set order. Returns 0, or 1 if the sweep was abandoned by either side
- * (by ahead, a stencil wider than max_width < STENCIL_BLOCK, or x out of
- * order: *sweep->abandoned is then 1); both sides pass both barriers in
- * any case, and the blocks that were not made final are the callers'. */
-enum { DERIVS_MEET_CHUNK = 64 };
+ * other, taking blocks by the meeting m as they go (meeting.h), called by
+ * each thread of the region as its side (a thread alone is side 0, and
+ * sweeps them all). Side 0 goes from the first block upwards, the pair
+ * loop one block behind the density, as derivs_share. Side 1 goes from
+ * the last block downwards in chunks (meeting_chunk_down), each swept
+ * upwards: block by block downwards, the step ran 14 % slower on 1 thread
+ * at 10^6 (make ab), as memory is then read in short runs each below the
+ * last (a loop over 14 arrays in blocks of 256 took 1.7 times as long
+ * descending as ascending; in runs of 64 blocks, about as long). A
+ * chunk's lowest pair loop then waits for the chunk below. sweep->ahead
+ * makes a block's x final (once per block, after the side has taken it);
+ * the order of x across a block's edges is checked before its density.
+ * Where a side finds the next block the other's, the sides meet: after a
+ * barrier (both sides' x then final), each side does its last block's
+ * density, then after a second barrier its pair loop. sweep->after once
+ * per block's pair loop, in no set order. Returns 0, or 1 if the sweep
+ * was abandoned by either side (by ahead, a stencil wider than max_width
+ * < STENCIL_BLOCK, or x out of order: *sweep->abandoned is then 1); both
+ * sides pass both barriers in any case, and the blocks not yet predicted
+ * are the caller's to predict. */
+struct meeting;
 int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,
-                int side);
+                struct meeting *m, int side);
 
 /* The spec's constant alpha (eqs. 8-9) on every real particle, when no
  * switch evolves it: the set-up puts it there, and a restart calls this
