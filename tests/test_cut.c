@@ -1,13 +1,14 @@
 /* A step's results do not depend on how its one parallel region cuts the
  * particles among the threads (3 threads: p->shares, shares.h, which
  * moves with the threads' speeds; 2: where the pair's sweeps meet,
- * meeting.h): steps of Sod under cuts skewed towards either end (for 2
- * threads, seams held there, at the ends too) give, bit for bit, the
- * state and the checks (timestep, health, ev.txt sums) of the same steps
- * under the even cut (2 threads: meeting where they do); so does a step
- * in which a particle crosses its neighbour at the skewed cut's first
- * boundary (found only by the check across shares, or at the seam, which
- * then sends the step to the sort). The end of the step runs inside the
+ * meeting.h, side 1's in chunks swept upwards): steps of Sod under cuts
+ * skewed towards either end (for 2 threads, seams held there, at the ends
+ * too), and 2 threads meeting where they do, give, bit for bit, the state
+ * and the checks (timestep, health, ev.txt sums) of the same steps on 1
+ * thread; so does a step in which a particle crosses its neighbour at the
+ * skewed cut's first boundary (found only by the check across shares, or
+ * at the seam, which then sends the step to the sort). The end of the
+ * step runs inside the
  * sweep: v and u after a step must be the corrector (6) of the final
  * accelerations, also when a gather width exceeds a block (a cluster of
  * particles packed beside normal ones, whose supports then cover the
@@ -37,9 +38,9 @@ static const double DT = 2e-6;
 /* Whether a step ran the one region (integrate.c): mark_region before it
  * zeroes rho_last[0] (dead between steps), and the region leaves there
  * the last step's rho, or, abandoned, the rho it began to write (block 0
- * is the first of thread 0's edge blocks, whose density runs before any
- * cause to abandon in these set-ups, but a crossing found at the first
- * barrier, before any density). */
+ * is the first of thread 0's blocks, whose density runs before any cause
+ * to abandon in these set-ups, but a crossing, which may be found before
+ * it: such a step is "sent back"). */
 static void mark_region(struct particles *p) { p->rho_last[0] = 0.0; }
 static int region_ran(const struct particles *p) {
   return p->rho_last[0] != 0.0;
@@ -69,6 +70,7 @@ static int run(struct particles *p, struct step_checks *last, int threads,
                int first_share, int empty_second, int cross_at, int steps) {
   struct params par;
   const struct problem *prob = SIM_START(&par, p, CUT_SETUP);
+  sim_set_threads(threads);
   int ok = 1;
   if (cross_at > 0) {
     const int i = cross_at * STENCIL_BLOCK - 1;
@@ -99,26 +101,26 @@ static int run(struct particles *p, struct step_checks *last, int threads,
   return ok;
 }
 
-static int same_as_even(int threads, int first_share, int empty_second,
+static int same_as_one_thread(int threads, int first_share, int empty_second,
                         int cross, int steps) {
-  struct particles even, skewed;
-  struct step_checks c_even, c_skewed;
+  struct particles one, skewed;
+  struct step_checks c_one, c_skewed;
   const int cross_at = cross ? first_share : 0;
-  const int ok_even = run(&even, &c_even, threads, -1, 0, cross_at, steps);
+  const int ok_one = run(&one, &c_one, 1, -1, 0, cross_at, steps);
   const int ok_skewed = run(&skewed, &c_skewed, threads, first_share,
                             empty_second, cross_at, steps);
-  int ok = ok_even && ok_skewed; /* both set up: both freed below */
-  const int n = even.n;
-  ok = ok && skewed.n == n && same_checks(&c_even, &c_skewed);
-  const double *const a[] = {even.x, even.v, even.u, even.rho, even.h,
-                             even.a, even.dudt, even.alpha, even.dalpha,
-                             even.divv, even.vsig};
+  int ok = ok_one && ok_skewed; /* both set up: both freed below */
+  const int n = one.n;
+  ok = ok && skewed.n == n && same_checks(&c_one, &c_skewed);
+  const double *const a[] = {one.x, one.v, one.u, one.rho, one.h,
+                             one.a, one.dudt, one.alpha, one.dalpha,
+                             one.divv, one.vsig};
   const double *const b[] = {skewed.x, skewed.v, skewed.u, skewed.rho,
                              skewed.h, skewed.a, skewed.dudt, skewed.alpha,
                              skewed.dalpha, skewed.divv, skewed.vsig};
   for (int k = 0; k < (int)(sizeof a / sizeof a[0]) && ok; k++)
     ok = same_array(a[k], b[k], n);
-  particles_free(&even);
+  particles_free(&one);
   particles_free(&skewed);
   return ok;
 }
@@ -250,6 +252,7 @@ static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
 int main(void) {
   struct check_tally t = {0, 0};
   const int nblocks = stencil_blocks(SIM_COUNT(CUT_SETUP));
+  char name_free[160];
   for (int threads = 2; threads <= 3; threads++) {
     sim_set_threads(threads);
     /* 3 threads, 1-4 blocks: shares of at most two sets of edge blocks;
@@ -260,20 +263,24 @@ int main(void) {
     char name[160];
     for (int k = 0; k < nfirsts; k++) {
       snprintf(name, sizeof name, "%d threads, thread 0 with %d of %d "
-               "blocks: bitwise the %s's %d steps", threads, firsts[k],
-               nblocks, threads == 2 ? "free meeting" : "even cut", STEPS);
-      check_true(&t, name, same_as_even(threads, firsts[k], 0, 0, STEPS));
+               "blocks: bitwise 1 thread's %d steps", threads, firsts[k],
+               nblocks, STEPS);
+      check_true(&t, name, same_as_one_thread(threads, firsts[k], 0, 0, STEPS));
     }
     if (threads == 3) {
       snprintf(name, sizeof name, "3 threads, thread 1 with none of the "
-               "blocks: bitwise the even cut's %d steps", STEPS);
-      check_true(&t, name, same_as_even(threads, firsts[5], 1, 0, STEPS));
+               "blocks: bitwise 1 thread's %d steps", STEPS);
+      check_true(&t, name, same_as_one_thread(threads, firsts[5], 1, 0, STEPS));
     }
     snprintf(name, sizeof name, "%d threads, a crossing at the boundary of "
-             "a cut at %d blocks: bitwise the even cut's step", threads,
+             "a cut at %d blocks: bitwise 1 thread's step", threads,
              firsts[5]);
-    check_true(&t, name, same_as_even(threads, firsts[5], 0, 1, 1));
+    check_true(&t, name, same_as_one_thread(threads, firsts[5], 0, 1, 1));
   }
+  sim_set_threads(2);
+  snprintf(name_free, sizeof name_free, "2 threads meeting where they do: "
+           "bitwise 1 thread's %d steps", 4 * STEPS);
+  check_true(&t, name_free, same_as_one_thread(2, -1, 0, 0, 4 * STEPS));
   for (int threads = 1; threads <= 3; threads++)
     for (int widen = 0; widen <= 1; widen++) {
       char name[160];

@@ -92,7 +92,8 @@ struct particles {
    * end of the step takes (integrate.c), added in block order. */
   struct diag_sums *block_sums;
   /* The threads' cut of the particles in a step's one parallel region,
-   * kept from step to step (shares.h). */
+   * kept from step to step (shares.h); on 1 or 2 threads, where they met
+   * in the last step (integrate.c). */
   struct shares shares;
 };
 
