@@ -275,35 +275,45 @@ static int sweep_down(const struct params *par, struct particles *p,
   return 0;
 }
 
+/* The blocks at the seam, which the side that arrives there last does
+ * for both: the density of each side's last block, then the pair loops
+ * that needed it (side 1's last block is done if it is block 0). Returns
+ * nonzero to abandon. */
+static int seam_blocks(const struct params *par, struct particles *p,
+                       enum force_store store,
+                       const struct derivs_sweep *sweep,
+                       const struct meeting *m) {
+  const int nblocks = stencil_blocks(p->n);
+  const int last0 = m->last[0], last1 = m->last[1];
+  const int has0 = last0 >= 0, has1 = last1 > 0;
+  if ((has0 && meet_density(par, p, last0, sweep) != 0) ||
+      (has1 && meet_density(par, p, last1, sweep) != 0))
+    return 1;
+  if (has0 && last0 > 0)
+    sweep_force(par, p, last0 - 1, store, sweep);
+  if (has1 && last1 + 1 < nblocks)
+    sweep_force(par, p, last1 + 1, store, sweep);
+  if (has0)
+    sweep_force(par, p, last0, store, sweep);
+  if (has1)
+    sweep_force(par, p, last1, store, sweep);
+  return 0;
+}
+
 int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,
                 struct meeting *m, int side) {
   assert(sweep->max_width < STENCIL_BLOCK && sweep->abandoned);
-  const int nblocks = stencil_blocks(p->n), step = side == 0 ? 1 : -1;
   int abandoned = 0;
-  const int last = side == 0
-                       ? sweep_up(par, p, store, sweep, m, &abandoned)
-                       : sweep_down(par, p, store, sweep, m, &abandoned);
-  /* what is left for the seam: side 1's last block is done if it is 0 */
-  const int seam_work = last >= 0 && !(side == 1 && last == 0);
+  m->last[side] = side == 0 ? sweep_up(par, p, store, sweep, m, &abandoned)
+                            : sweep_down(par, p, store, sweep, m, &abandoned);
   if (abandoned)
     set_abandoned(sweep);
-#pragma omp barrier
-  /* x is final on both sides; the flag is only set before the barrier,
-   * and the seam check is the same on both sides: they agree */
-  abandoned = pair_abandoned(sweep);
-  if (!abandoned && seam_work) {
-    abandoned = meet_density(par, p, last, sweep) != 0;
-    if (abandoned)
-      set_abandoned(sweep);
-    else if (last - step >= 0 && last - step < nblocks)
-      sweep_force(par, p, last - step, store, sweep);
-  }
-#pragma omp barrier
-  abandoned = abandoned || pair_abandoned(sweep);
-  if (!abandoned && seam_work)
-    sweep_force(par, p, last, store, sweep);
-  return abandoned;
+  if (!meeting_arrive(m, parallel_threads()))
+    return abandoned; /* the other side does the seam */
+  if (!pair_abandoned(sweep) && seam_blocks(par, p, store, sweep, m) != 0)
+    set_abandoned(sweep);
+  return abandoned || pair_abandoned(sweep);
 }
 
 static void set_kernel(const struct params *par, struct particles *p) {

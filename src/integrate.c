@@ -662,9 +662,9 @@ static int held_seam(const struct shares *s, int nblocks) {
 /* The whole step in one parallel region of one or two threads, which
  * sweep towards each other (derivs_meet), taking blocks as they go
  * (meeting.h): the faster takes more of them in the step itself, and
- * they meet at whatever block their speeds bring them to. A step's
- * threads so meet four times: the start, the two barriers at the seam,
- * the end. The predictor runs one block ahead of the density, and the end
+ * they meet at whatever block their speeds bring them to, where the last
+ * to arrive does the blocks at the seam. A step's threads so meet twice:
+ * at the region's start and end. The predictor runs one block ahead of the density, and the end
  * of the step on each end block once all its pair loops are done. The
  * density writes p->rho while the last step's rho, its first guess of
  * (7), is kept in p->rho_last; no stencil is wider than SWEEP_MAX_WIDTH.

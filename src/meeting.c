@@ -7,6 +7,8 @@ void meeting_start(struct meeting *m, int nblocks, int seam) {
   m->most[1] = held ? nblocks - seam : nblocks;
   m->taken[0] = m->taken[1] = 0;
   m->asked = 0;
+  m->last[0] = m->last[1] = -1;
+  m->arrived = 0;
 }
 
 int meeting_take(struct meeting *m, int side, int want) {
@@ -47,6 +49,15 @@ int meeting_chunk_down(int left) {
   while (chunk > 1 && left < 4 * chunk)
     chunk /= 4;
   return chunk;
+}
+
+int meeting_arrive(struct meeting *m, int team) {
+  int before;
+#pragma omp flush
+#pragma omp atomic capture
+  before = m->arrived++;
+#pragma omp flush
+  return before == team - 1;
 }
 
 int meeting_seam(const struct meeting *m) { return m->taken[0]; }

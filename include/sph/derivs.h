@@ -85,14 +85,17 @@ int derivs_share_end(const struct params *par, struct particles *p,
  * chunk's lowest pair loop then waits for the chunk below. sweep->ahead
  * makes a block's x final (once per block, after the side has taken it);
  * the order of x across a block's edges is checked before its density.
- * Where a side finds the next block the other's, the sides meet: after a
- * barrier (both sides' x then final), each side does its last block's
- * density, then after a second barrier its pair loop. sweep->after once
- * per block's pair loop, in no set order. Returns 0, or 1 if the sweep
- * was abandoned by either side (by ahead, a stencil wider than max_width
- * < STENCIL_BLOCK, or x out of order: *sweep->abandoned is then 1); both
- * sides pass both barriers in any case, and the blocks not yet predicted
- * are the caller's to predict. */
+ * Where a side finds the next block the other's, it stops before the
+ * density of its last block, and arrives at the seam (meeting_arrive):
+ * the side that arrives last does the densities of both sides' last
+ * blocks and the pair loops that need them, while the first goes on (no
+ * barrier: the region's end is the threads' only meeting after its
+ * start). sweep->after once per block's pair loop, in no set order, by
+ * either thread. Returns 1 if the side abandoned its sweep (by ahead, a
+ * stencil wider than max_width < STENCIL_BLOCK, or x out of order), or
+ * if it did the seam and the pair had abandoned; else 0. Whether the pair
+ * abandoned is *sweep->abandoned after the region. A side that returns 1
+ * may have blocks it took and did not predict: the caller's to predict. */
 struct meeting;
 int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,

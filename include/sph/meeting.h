@@ -19,6 +19,8 @@ struct meeting {
                    taken[1] (each written by its side only) */
   long asked;   /* blocks asked for by both sides so far (atomic); past
                    nblocks once they are all taken */
+  int last[2];  /* each side's last block, once it has arrived (-1: none) */
+  int arrived;  /* the sides at the seam (atomic) */
 };
 
 /* A meeting over nblocks, where the sides take what they can (seam < 0),
@@ -44,6 +46,11 @@ int meeting_left(struct meeting *m);
  * left, then 16, 4 and 1 (each swept upwards, derivs_meet). */
 int meeting_chunk_up(int left);
 int meeting_chunk_down(int left);
+
+/* A side arrives at the seam, in a team of `team` (1 or 2) threads:
+ * returns 1 if it is the last to arrive, and then it sees all that the
+ * others wrote before they arrived (a flush on each side of the count). */
+int meeting_arrive(struct meeting *m, int team);
 
 /* Where the sides met (side 0 has blocks [0, seam)), once both have got
  * all they will (none abandoned). */
