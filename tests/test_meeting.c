@@ -4,7 +4,8 @@
  * block up and side 1's from the last down; a side gets fewer than it
  * asked for only when the blocks run out; a held seam is kept exactly;
  * the chunk sizes shrink as the blocks left do. Then the same with two
- * OpenMP threads asking at once, many times over. */
+ * OpenMP threads asking at once, many times over; and of two threads
+ * arriving at the seam, one is the last, and sees what the other wrote. */
 #include "sph/meeting.h"
 #include "sph/parallel.h"
 
@@ -146,9 +147,39 @@ static void concurrent(struct check_tally *t) {
              ok);
 }
 
+/* Two threads arrive at the seam at once, each having written its own
+ * number first: exactly one is the last, and it sees the other's. Alone,
+ * a thread is always the last. */
+static void arrivals(struct check_tally *t) {
+  int ok = 1;
+  for (int r = 0; r < 20000 && ok; r++) {
+    struct meeting m;
+    meeting_start(&m, 10, -1);
+    int lasts = 0, seen = 0, threads = 0;
+#pragma omp parallel num_threads(2) reduction(+ : lasts, seen)
+    {
+      const int side = parallel_thread();
+#pragma omp single nowait
+      threads = parallel_threads();
+      m.last[side] = 100 + side + r;
+      if (meeting_arrive(&m, parallel_threads())) {
+        lasts++;
+        seen += m.last[1 - side] == 100 + (1 - side) + r;
+      }
+    }
+    ok = threads == 2 && lasts == 1 && seen == 1;
+  }
+  struct meeting alone;
+  meeting_start(&alone, 10, -1);
+  check_true(t, "arrivals: of 2 threads, 20000 times, exactly one is the "
+                "last, and it sees what the other wrote; alone, the last",
+             ok && meeting_arrive(&alone, 1));
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   sequential(&t);
   concurrent(&t);
+  arrivals(&t);
   return check_summary(&t, "test_meeting");
 }
