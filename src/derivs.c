@@ -272,7 +272,7 @@ static int sweep_down(const struct params *par, struct particles *p,
     top_ready = 1; /* and the pair loop of lo waits for the next chunk */
     hi = lo;
   }
-  return 0;
+  return -1; /* no blocks at all */
 }
 
 /* The blocks at the seam, which the side that arrives there last does
@@ -304,6 +304,9 @@ int derivs_meet(const struct params *par, struct particles *p,
                 enum force_store store, const struct derivs_sweep *sweep,
                 struct meeting *m, int side) {
   assert(sweep->max_width < STENCIL_BLOCK && sweep->abandoned);
+  assert(parallel_threads() <= 2 && side == parallel_thread());
+  if (parallel_threads() == 1) /* alone, it takes all: a seam held for */
+    m->most[0] = m->nblocks;    /* tests is for a pair */
   int abandoned = 0;
   m->last[side] = side == 0 ? sweep_up(par, p, store, sweep, m, &abandoned)
                             : sweep_down(par, p, store, sweep, m, &abandoned);

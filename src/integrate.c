@@ -596,9 +596,10 @@ static int side_ahead(void *ctx, int c) {
                                        : DERIVS_AHEAD_READY;
 }
 
-/* When the sweep is abandoned: the side takes all it may of the blocks
- * left, and predicts those it has taken and not yet predicted (once both
- * sides have, every block is predicted, once). */
+/* When the side abandoned its sweep (derivs_meet returned 1): it takes
+ * all it may of the blocks left, and predicts those it has taken and not
+ * yet predicted. (A side whose sweep was not abandoned has predicted all
+ * it took, and once all are taken: so every block is predicted, once.) */
 static void side_predict_rest(struct side_predictor *a) {
   struct meeting *const m = a->meeting;
   (void)meeting_take(m, a->side, m->nblocks);
@@ -622,11 +623,14 @@ static void finish_when_done(void *ctx, int b) {
   struct finish_counted *f = ctx;
   const int e = b * STENCIL_BLOCK / END_BLOCK;
   int left;
+#pragma omp flush /* this block's a, du/dt, ... before the count */
 #pragma omp atomic capture
   left = --f->p->pair_loops_left[e];
-  if (left == 0)
-    finish_share(f->par, f->p, f->dt, e * END_BLOCK,
-                 end_block_stop(f->p->n, e), &f->dt_min, &f->healthy);
+  if (left != 0)
+    return;
+#pragma omp flush /* and the other thread's, if it did some of them */
+  finish_share(f->par, f->p, f->dt, e * END_BLOCK,
+               end_block_stop(f->p->n, e), &f->dt_min, &f->healthy);
 }
 
 /* Before the region: no block predicted, every end block's pair loops to
@@ -703,7 +707,7 @@ static int step_by_meeting(const struct params *par, struct particles *p,
                                        .after = finish_when_done,
                                        .after_ctx = &f,
                                        .abandoned = &team_abandoned};
-    if (derivs_meet(par, p, store, &sweep, &meeting, predictor.side) != 0) {
+    if (derivs_meet(par, p, store, &sweep, &meeting, predictor.side)) {
       side_predict_rest(&predictor);
     } else {
       dt_min = f.dt_min;

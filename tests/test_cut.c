@@ -184,7 +184,20 @@ static int corrector_of_final_rates(int threads, int widen) {
  * variable h, the last particle of block 10 (inside a thread's share, so
  * that the sweep has begun) sent 1.5 gaps to the right in one step of dt
  * (x out of order). */
-enum abandon_cause { WIDENS, STAYS_WIDE, OUT_OF_ORDER, NCAUSES };
+enum abandon_cause { WIDENS, STAYS_WIDE, OUT_OF_ORDER, OUT_OF_ORDER_HIGH,
+                     NCAUSES };
+
+static int out_of_order(enum abandon_cause cause) {
+  return cause == OUT_OF_ORDER || cause == OUT_OF_ORDER_HIGH;
+}
+
+/* The particle sent past its neighbour: the last of block 10, or (high)
+ * of the block 10 from the end, on 2 threads side 1's (the seam held at
+ * the middle). */
+static int crossing_particle(enum abandon_cause cause, int n) {
+  const int block = cause == OUT_OF_ORDER ? 10 : stencil_blocks(n) - 10;
+  return block * STENCIL_BLOCK + STENCIL_BLOCK - 1;
+}
 
 static const struct problem *abandoned_setup(struct params *par,
                                              struct particles *q,
@@ -193,13 +206,13 @@ static const struct problem *abandoned_setup(struct params *par,
   /* fixed h keeps the packed particles' stencils wide; with varh, the
    * first guess of (7) is the last step's rho */
   const struct problem *prob =
-      SIM_START(par, q, CUT_SETUP, cause == OUT_OF_ORDER ? "varh=1" : "varh=0");
-  if (cause != OUT_OF_ORDER)
+      SIM_START(par, q, CUT_SETUP, out_of_order(cause) ? "varh=1" : "varh=0");
+  if (!out_of_order(cause))
     pack_cluster(q);
   if (cause == STAYS_WIDE && derivs(par, prob, q, FORCE_STORE_ALL) != 0)
     return NULL;
-  if (cause == OUT_OF_ORDER) {
-    const int i = 10 * STENCIL_BLOCK + STENCIL_BLOCK - 1;
+  if (out_of_order(cause)) {
+    const int i = crossing_particle(cause, q->n);
     q->v[i] = 1.5 * (q->x[i + 1] - q->x[i]) / dt;
   }
   return prob;
@@ -222,13 +235,18 @@ static void predict_all(struct particles *q, double dt) {
  * the one meant (the gather widths over a block, or a particle sorted one
  * place on). */
 static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
-  const double dt = cause == OUT_OF_ORDER ? DT : 1e-12;
+  const double dt = out_of_order(cause) ? DT : 1e-12;
   struct params par;
   struct particles p, q;
   sim_set_threads(threads);
   const struct problem *prob = abandoned_setup(&par, &p, cause, dt);
   int ok = prob != NULL && abandoned_setup(&par, &q, cause, dt) != NULL;
-  const int moved_id = p.id[10 * STENCIL_BLOCK + STENCIL_BLOCK - 1];
+  const int moved = crossing_particle(cause, p.n), moved_id = p.id[moved];
+  if (threads == 2) { /* side 1 has the high crossing */
+    shares_reset(&p.shares, p.n, 2);
+    p.shares.held = 1;
+    p.shares.cut[1] = p.shares.nblocks / 2;
+  }
   mark_region(&p);
   ok = ok && integrate_step(&par, prob, &p, dt) == 0 &&
        region_ran(&p) == (cause != STAYS_WIDE);
@@ -239,11 +257,11 @@ static int abandoned_step_is_derivs(int threads, enum abandon_cause cause) {
   const double *const b[] = {q.x, q.h, q.rho, q.a, q.dudt};
   for (int k = 0; k < (int)(sizeof a / sizeof a[0]) && ok; k++)
     ok = same_array(a[k], b[k], p.n);
-  if (cause != OUT_OF_ORDER)
+  if (!out_of_order(cause))
     ok = ok && stencil_widest(p.gather_width, stencil_blocks(p.n)) >
                    STENCIL_BLOCK;
   else
-    ok = ok && p.id[10 * STENCIL_BLOCK + STENCIL_BLOCK] == moved_id;
+    ok = ok && p.id[moved + 1] == moved_id;
   particles_free(&p);
   particles_free(&q);
   return ok;
@@ -292,7 +310,9 @@ int main(void) {
   const char *const causes[NCAUSES] = {
       "the sweep abandoned for a stencil wider than a block",
       "the region not tried, the last step's stencils that wide",
-      "the sweep abandoned for x out of order inside a share"};
+      "the sweep abandoned for x out of order inside a share",
+      "the sweep abandoned for x out of order near the end (2 threads: "
+      "side 1's)"};
   for (int threads = 1; threads <= 3; threads++)
     for (int cause = 0; cause < NCAUSES; cause++) {
       char name[160];
