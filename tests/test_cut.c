@@ -36,14 +36,19 @@ enum { STEPS = 5 };
 static const double DT = 2e-6;
 
 /* Whether a step ran the one region (integrate.c): mark_region before it
- * zeroes rho_last[0] (dead between steps), and the region leaves there
- * the last step's rho, or, abandoned, the rho it began to write (block 0
- * is the first of thread 0's blocks, whose density runs before any cause
- * to abandon in these set-ups, but a crossing, which may be found before
- * it: such a step is "sent back"). */
-static void mark_region(struct particles *p) { p->rho_last[0] = 0.0; }
+ * zeroes rho_last[0] and sets predicted[0] to -1 (both dead between
+ * steps). On 1 or 2 threads the region marks every block it predicts in
+ * p->predicted (all of them, abandoned or not). On 3, it leaves in
+ * rho_last the last step's rho, or, abandoned, the rho it began to write
+ * (block 0 is the first of thread 0's edge blocks, whose density runs
+ * before any cause to abandon in these set-ups, but a crossing found at
+ * the first barrier, before any density: such a step is "sent back"). */
+static void mark_region(struct particles *p) {
+  p->rho_last[0] = 0.0;
+  p->predicted[0] = -1;
+}
 static int region_ran(const struct particles *p) {
-  return p->rho_last[0] != 0.0;
+  return p->rho_last[0] != 0.0 || p->predicted[0] != -1;
 }
 
 static int same_array(const double *a, const double *b, int n) {
