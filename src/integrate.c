@@ -486,8 +486,9 @@ static int sweep_share(const struct params *par, struct particles *p,
   return 0;
 }
 
-/* The whole step in one parallel region, when one_region (below). Each
- * thread predicts the first and last blocks of its share, and after a
+/* The whole step in one parallel region of 3 or more threads, when
+ * one_region (below; 1 or 2 threads: step_by_meeting). Each thread
+ * predicts the first and last blocks of its share, and after a
  * barrier every thread checks the order of x across all shares (the same
  * answer on all). In order, each goes on with its share of derivs,
  * predicting each other block just before the sweep reads it, and with

@@ -18,7 +18,7 @@ int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store);
 
 /* How a thread's sweep of derivs_share goes (NULL: the first guess of (7)
- * from p->rho, any width, no calls):
+ * from p->rho, any width, no calls; derivs_meet's below):
  * - density_block of every block with rho_first and max_width;
  * - ahead(ahead_ctx, c), if not NULL, before the density of a block that
  *   reads block c, for every block c of the share but its
