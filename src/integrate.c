@@ -669,10 +669,11 @@ static int held_seam(const struct shares *s, int nblocks) {
  * (meeting.h): the faster takes more of them in the step itself, and
  * they meet at whatever block their speeds bring them to, where the last
  * to arrive does the blocks at the seam. A step's threads so meet twice:
- * at the region's start and end. The predictor runs one block ahead of the density, and the end
- * of the step on each end block once all its pair loops are done. The
- * density writes p->rho while the last step's rho, its first guess of
- * (7), is kept in p->rho_last; no stencil is wider than SWEEP_MAX_WIDTH.
+ * at the region's start and end. The predictor runs one block ahead of
+ * the density, and the end of the step on each end block once all its
+ * pair loops are done. The density writes p->rho while the last step's
+ * rho, its first guess of (7), is kept in p->rho_last; no stencil is
+ * wider than SWEEP_MAX_WIDTH.
  * If x comes out of order, or a stencil must be wider, the sweep is
  * abandoned: the rest is predicted, p->rho is the last step's again, and
  * 1 is returned (the caller sorts and does derivs again: the same numbers
