@@ -164,12 +164,12 @@ static int ahead_ready(const struct derivs_sweep *sweep, int c) {
   return sweep->ahead(sweep->ahead_ctx, c) == DERIVS_AHEAD_READY;
 }
 
-/* Whether side has block c, taking a chunk more if it has not: 0 if the
- * other side has it. */
-static int side_reaches(struct meeting *m, int side, int c) {
-  if (!meeting_has(m, side, c))
-    (void)meeting_take(m, side, meeting_chunk_up(meeting_left(m)));
-  return meeting_has(m, side, c);
+/* Whether side 0 has block c, taking a chunk more if it has not: 0 if
+ * side 1 has it. */
+static int up_reaches(struct meeting *m, int c) {
+  if (!meeting_has(m, 0, c))
+    (void)meeting_take(m, 0, meeting_chunk_up(meeting_left(m)));
+  return meeting_has(m, 0, c);
 }
 
 /* Side 0's sweep upwards from block 0, the pair loop one block behind the
@@ -181,14 +181,14 @@ static int sweep_up(const struct params *par, struct particles *p,
                     enum force_store store, const struct derivs_sweep *sweep,
                     struct meeting *m, int *abandoned) {
   const int nblocks = stencil_blocks(p->n);
-  if (nblocks == 0 || !side_reaches(m, 0, 0))
+  if (nblocks == 0 || !up_reaches(m, 0))
     return -1;
   if (!ahead_ready(sweep, 0)) {
     *abandoned = 1;
     return 0;
   }
   for (int b = 0;; b++) {
-    if (b + 1 == nblocks || !side_reaches(m, 0, b + 1))
+    if (b + 1 == nblocks || !up_reaches(m, b + 1))
       return b;
     if (!ahead_ready(sweep, b + 1) || meet_density(par, p, b, sweep) != 0) {
       *abandoned = 1;
