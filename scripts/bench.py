@@ -21,6 +21,10 @@ the host lowers the core's clock; --fp-probe PROGRAM (build/fp_throughput,
 scripts/fp_throughput.c), how much FP work 2 threads do against 1 when
 they share no data: what the host gives the second thread at the time.
 
+At the end it judges the targets of issue 6 (TARGETS below) against the
+run's own figures, printed with enough digits that a miss never reads as
+the limit, and records the verdicts in bench.json ("targets").
+
   bench.py [--sizes 1e3 1e4 ...] [--repeats 7] [--policies default passive]
            [--clock-probe PROGRAM] [--fp-probe PROGRAM] [--out runs/bench]
 """
@@ -29,6 +33,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import operator
 import os
 import re
 import statistics
@@ -190,6 +195,103 @@ def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
             "ratio": write / steps}
 
 
+def at_size(rows: list[dict], size: float) -> list[dict]:
+    """The rows of the size nearest to size, if it is within 10 % of it
+    (a run's n is what the set-up made of the asked N: 999999 for 1e6)."""
+    sizes = {r["n"] for r in rows}
+    if not sizes:
+        return []
+    n = min(sizes, key=lambda m: abs(m - size))
+    return [r for r in rows if r["n"] == n] if abs(n - size) <= 0.1 * size else []
+
+
+def one_thread_at(summary: dict, size: float) -> list[dict]:
+    return [r for r in at_size(summary["results"], size) if r["threads"] == 1]
+
+
+def power_of_ten(n: int) -> str:
+    """999999 as 1e6: the size a run was asked for."""
+    return f"1e{round(math.log10(n))}"
+
+
+def one_thread_time(summary: dict) -> list[tuple[str, float]]:
+    return [("", r["ns_per_particle_step"]) for r in one_thread_at(summary, 1e6)]
+
+
+def two_thread_speedups(summary: dict) -> list[tuple[str, float]]:
+    return [(f"{power_of_ten(s['n'])} {s['policy']}", s["median_of_pairs"])
+            for s in summary["speedups"] if s["n"] >= 0.9e5]
+
+
+def order_n(summary: dict) -> list[tuple[str, float]]:
+    small, large = one_thread_at(summary, 1e4), one_thread_at(summary, 1e7)
+    if not (small and large):
+        return []
+    return [("", large[0]["ns_per_particle_step"] / small[0]["ns_per_particle_step"])]
+
+
+def memory_at_1e7(summary: dict) -> list[tuple[str, float]]:
+    rows = at_size(summary["results"], 1e7)
+    if not rows:
+        return []
+    return [("", max(r["peak_bytes_per_particle"] for r in rows))]
+
+
+def snapshot_over_steps(summary: dict) -> list[tuple[str, float]]:
+    return [("", summary["snapshot_1e6"]["ratio"])]
+
+
+@dataclass(frozen=True)
+class Target:
+    """A target of make bench (issue 6): what it asks, the figures of a
+    run it judges (labelled), and the test each figure must pass."""
+    name: str
+    figures: Callable[[dict], list[tuple[str, float]]]
+    passes: Callable[[float, float], bool]
+    limit: float
+    digits: int  # of the printed figures: enough that a miss never reads as the limit
+
+
+TARGETS = (
+    Target("1 thread at N = 1e6: at most 40 ns per particle and step",
+           one_thread_time, operator.le, 40.0, 2),
+    Target("2 threads at N >= 1e5: at least 1.8 times as fast as 1 (median of "
+           "the rounds' ratios)", two_thread_speedups, operator.ge, 1.8, 4),
+    Target("O(N): 1 thread at N = 1e7 at most 1.5 times its time at 1e4",
+           order_n, operator.le, 1.5, 3),
+    Target("peak memory at N = 1e7: at most 200 bytes per particle",
+           memory_at_1e7, operator.le, 200.0, 0),
+    Target("a snapshot of 1e6 particles: less time than 5 steps",
+           snapshot_over_steps, operator.lt, 1.0, 3),
+)
+
+
+def judge(summary: dict) -> list[dict]:
+    """Each target's figures in summary, each passed or not, and whether
+    the target is met: every figure passes (None if the run measured
+    none of them, as when --sizes leaves out the sizes it needs)."""
+    verdicts = []
+    for target in TARGETS:
+        figures = [{"label": label, "value": value,
+                    "passes": bool(target.passes(value, target.limit))}
+                   for label, value in target.figures(summary)]
+        met = all(f["passes"] for f in figures) if figures else None
+        verdicts.append({"target": target.name, "met": met, "figures": figures})
+    return verdicts
+
+
+def verdict_lines(verdicts: list[dict]) -> list[str]:
+    lines = ["targets:"]
+    for target, verdict in zip(TARGETS, verdicts):
+        state = {True: "met", False: "MISSED", None: "not measured"}[verdict["met"]]
+        figures = ", ".join(f"{f['value']:.{target.digits}f}"
+                            + (f" ({f['label']})" if f["label"] else "")
+                            + ("" if f["passes"] else " miss")
+                            for f in verdict["figures"])
+        lines.append(f"  {state:<12} {target.name}" + (f": {figures}" if figures else ""))
+    return lines
+
+
 def log_tick(value: float, rounding) -> float:
     """value rounded (math.floor or math.ceil) to a tick of a log axis:
     a whole multiple of the power of 10 below it."""
@@ -295,6 +397,7 @@ def main(argv: list[str] | None = None) -> int:
                **{probe.key: readings.get(probe, []) for probe in PROBES},
                "cpu": _cpu_model(), "version": subprocess.run(
                    [str(BIN), "--version"], capture_output=True, text=True).stdout.strip()}
+    summary["targets"] = judge(summary)
     (args.out / "bench.json").write_text(json.dumps(summary, indent=2) + "\n")
     plot(results, args.out, summary["cpu"], readings)
     print(table(results, speedups, policies))
@@ -305,6 +408,7 @@ def main(argv: list[str] | None = None) -> int:
     for probe, values in readings.items():
         print(probe.footer.format(values=", ".join(f"{x:.{probe.digits}f}" for x in values),
                                   median=statistics.median(values)))
+    print("\n".join(verdict_lines(summary["targets"])))
     print(f"wrote {args.out / 'bench.json'} and {args.out / 'bench.png'}")
     return 0
 

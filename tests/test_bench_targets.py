@@ -1,0 +1,92 @@
+"""make bench judges its own targets (scripts/bench.py, TARGETS): each
+target reads the figures it needs from a run's summary, passes or fails
+each one exactly (no rounding: a speed-up of 1.7990 misses 1.8), and a
+target whose sizes the run left out is "not measured", not met. The
+summaries here are made up; nothing is timed."""
+
+from __future__ import annotations
+
+import pytest
+
+import bench
+
+SIZES = (999, 9999, 99999, 999999, 9999999)
+
+
+def summary(one=(30.0, 29.0, 29.5, 31.0, 33.0), speedup=1.9, peak=157.0,
+            snapshot=0.6, sizes=SIZES) -> dict:
+    """A bench.json summary: the 1-thread times of each size (ns), the
+    same speed-up for every size and policy, peak bytes per particle."""
+    results, speedups = [], []
+    for n, ns in zip(sizes, one):
+        results.append({"n": n, "threads": 1, "policy": "default",
+                        "ns_per_particle_step": ns, "peak_bytes_per_particle": peak})
+        for policy in ("default", "passive"):
+            results.append({"n": n, "threads": 2, "policy": policy,
+                            "ns_per_particle_step": ns / speedup,
+                            "peak_bytes_per_particle": peak})
+            speedups.append({"n": n, "policy": policy, "median_of_pairs": speedup})
+    return {"results": results, "speedups": speedups,
+            "snapshot_1e6": {"ratio": snapshot}}
+
+
+def met(verdicts: list[dict]) -> list:
+    return [v["met"] for v in verdicts]
+
+
+def test_every_target_met():
+    assert met(bench.judge(summary())) == [True] * len(bench.TARGETS)
+
+
+def test_a_speedup_just_under_the_target_misses_and_prints_as_such():
+    verdicts = bench.judge(summary(speedup=1.7990))
+    assert met(verdicts) == [True, False, True, True, True]
+    speedups = verdicts[1]["figures"]
+    assert [f["label"] for f in speedups] == [
+        "1e5 default", "1e5 passive", "1e6 default", "1e6 passive",
+        "1e7 default", "1e7 passive"]
+    assert not any(f["passes"] for f in speedups)
+    line = bench.verdict_lines(verdicts)[2]
+    assert line.split()[0] == "MISSED" and "1.7990 (1e5 default) miss" in line
+
+
+def test_one_size_missing_the_speedup_fails_the_target():
+    s = summary()
+    s["speedups"][-1]["median_of_pairs"] = 1.5  # 1e7, passive
+    figures = bench.judge(s)[1]["figures"]
+    assert [f["passes"] for f in figures] == [True] * 5 + [False]
+
+
+@pytest.mark.parametrize("one_1e6, passes", [(40.0, True), (40.01, False)])
+def test_the_one_thread_limit_is_at_most_40_ns(one_1e6, passes):
+    verdicts = bench.judge(summary(one=(30.0, 29.0, 29.5, one_1e6, 33.0)))
+    assert verdicts[0]["met"] is passes
+
+
+def test_order_n_is_the_time_at_1e7_over_that_at_1e4():
+    verdicts = bench.judge(summary(one=(30.0, 20.0, 25.0, 30.0, 30.0)))
+    assert verdicts[2]["figures"][0]["value"] == pytest.approx(1.5)
+    assert verdicts[2]["met"] is True
+    assert bench.judge(summary(one=(30.0, 20.0, 25.0, 30.0, 30.2)))[2]["met"] is False
+
+
+@pytest.mark.parametrize("peak, passes", [(200.0, True), (201.0, False)])
+def test_memory_limit(peak, passes):
+    assert bench.judge(summary(peak=peak))[3]["met"] is passes
+
+
+@pytest.mark.parametrize("ratio, passes", [(0.99, True), (1.0, False)])
+def test_a_snapshot_must_take_less_than_five_steps(ratio, passes):
+    assert bench.judge(summary(snapshot=ratio))[4]["met"] is passes
+
+
+def test_sizes_left_out_are_not_measured():
+    verdicts = bench.judge(summary(sizes=(999, 9999)))
+    assert met(verdicts) == [None, None, None, None, True]
+    assert bench.verdict_lines(verdicts)[1].split()[:2] == ["not", "measured"]
+
+
+def test_a_size_is_taken_only_near_the_size_asked():
+    rows = [{"n": 999999}, {"n": 500000}]
+    assert bench.at_size(rows, 1e6) == [{"n": 999999}]
+    assert bench.at_size([{"n": 500000}], 1e6) == []
