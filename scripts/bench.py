@@ -22,8 +22,9 @@ scripts/fp_throughput.c), how much FP work 2 threads do against 1 when
 they share no data: what the host gives the second thread at the time.
 
 At the end it judges the targets of issue 6 (TARGETS below) against the
-run's own figures, printed with enough digits that a miss never reads as
-the limit, and records the verdicts in bench.json ("targets").
+run's own figures, each printed (speed-ups to four places, so that 1.799
+does not read as 1.80) and marked if it misses, and records the verdicts
+in bench.json ("targets").
 
   bench.py [--sizes 1e3 1e4 ...] [--repeats 7] [--policies default passive]
            [--clock-probe PROGRAM] [--fp-probe PROGRAM] [--out runs/bench]
@@ -249,7 +250,7 @@ class Target:
     figures: Callable[[dict], list[tuple[str, float]]]
     passes: Callable[[float, float], bool]
     limit: float
-    digits: int  # of the printed figures: enough that a miss never reads as the limit
+    digits: int  # of the printed figures (a figure that misses is also marked)
 
 
 TARGETS = (
