@@ -337,7 +337,7 @@ $(TEX_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
 	bash scripts/install-deps.sh --report
 	@touch $@
 
-.PHONY: report report-data readme-figure
+.PHONY: report report-data report-pdf readme-figure
 readme-figure: $(FIG)/sod_profiles.pdf
 	@mkdir -p runs/readme && cp $(FIG)/sod_profiles.png runs/readme/sod_profiles.png
 
@@ -348,8 +348,16 @@ report: $(BIN)/sph1d $(TEX_STAMP)
 	@mkdir -p $(REPORT)
 	@date +%s.%N > $(REPORT)/started
 	$(MAKE) --no-print-directory -j2 report-data
-	$(PY) scripts/make_report.py --out $(REPORT) --started $$(cat $(REPORT)/started)
-	cd $(REPORT) && pdflatex -interaction=nonstopmode -halt-on-error report.tex > latex.log \
+	$(MAKE) --no-print-directory report-pdf STARTED=$$(cat $(REPORT)/started)
+
+# The PDF alone from the run outputs there are (a missing one shows as a
+# box in the PDF): scripts/report/build_report.py writes the numbers,
+# tables and listings that scripts/report/report.tex and tex/*.tex read.
+report-pdf: | $(TEX_STAMP)
+	@mkdir -p $(REPORT)
+	$(PY) scripts/report/build_report.py --out $(REPORT) $(if $(STARTED),--started $(STARTED))
+	cd $(REPORT) && export TEXINPUTS=$(CURDIR)/scripts/report:$(CURDIR)/scripts/report/tex: \
+	  && pdflatex -interaction=nonstopmode -halt-on-error report.tex > latex.log \
 	  && pdflatex -interaction=nonstopmode -halt-on-error report.tex > latex.log \
 	  || { tail -40 latex.log; exit 1; }
 	@echo "report: $(REPORT)/report.pdf"
