@@ -56,8 +56,10 @@ DEPS_STAMP = $(VENV)/.sph1d-deps
 
 LIB_SRC = $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
-TEST_SRC = $(wildcard tests/test_*.c)
-TEST_BIN = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+# The C tests: unit tests (tests/unit) and whole-code physics tests
+# (tests/physics); check.h and sim.h, shared, are in tests/.
+TEST_SRC = $(wildcard tests/unit/test_*.c tests/physics/test_*.c)
+TEST_BIN = $(addprefix $(BUILD)/tests/,$(basename $(notdir $(TEST_SRC))))
 
 .DEFAULT_GOAL := all
 .PHONY: all help test test-c test-py clean clean-runs deps FORCE
@@ -115,8 +117,11 @@ $(BUILD)/%.o: src/%.c | $(BUILD) $(DEPS_STAMP)
 $(BIN)/sph1d: $(BUILD)/main.o $(LIB_OBJ) | $(BIN)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
 
-$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/tests $(DEPS_STAMP)
-	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/tests/%.o: tests/unit/%.c | $(BUILD)/tests $(DEPS_STAMP)
+	$(CC) $(ALL_CFLAGS) -Itests -MMD -MP -c $< -o $@
+
+$(BUILD)/tests/%.o: tests/physics/%.c | $(BUILD)/tests $(DEPS_STAMP)
+	$(CC) $(ALL_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIB_OBJ)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
@@ -138,12 +143,13 @@ test: test-c test-py
 test-tools: $(DEPS_STAMP)
 	$(PY) -m pytest -q scripts/perf/tests
 
-# The golden digests alone (tests/test_golden.py; make test runs them too):
+# The golden digests alone (tests/regress/test_golden.py; make test runs
+# them too):
 # a run that misses its digest is told each field's largest difference
-# from the reference fields in tests/regress/.
+# from the reference fields in tests/regress/data/.
 .PHONY: regress
 regress: $(BIN)/sph1d $(DEPS_STAMP)
-	$(PY) -m pytest -q tests/test_golden.py
+	$(PY) -m pytest -q tests/regress/test_golden.py
 
 clean:
 	rm -rf $(BUILD) $(BIN) build-asan bin-asan build-valgrind bin-valgrind

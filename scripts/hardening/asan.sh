@@ -8,7 +8,7 @@
 # program to fail; any report, failed test or failed build makes the exit
 # status non-zero.
 # pytest runs with -m "not slow" (ASAN_PYTEST_MARK='' runs everything) and
-# without tests/test_golden.py: its bit-for-bit digests are checked for the
+# without tests/regress/test_golden.py: its bit-for-bit digests are checked for the
 # normal gcc build only (at any vector width; clang, the default here,
 # contracts multiply-adds into FMAs, which rounds differently).
 # Compiler: ASAN_CC, else clang when it can build and link OpenMP (Debian:
@@ -48,8 +48,8 @@ cflags="-O1 -g $san"
 # The Makefile links with $(ALL_CFLAGS), so the sanitizer flags in CFLAGS
 # reach the linker too.
 tests=()
-for t in tests/test_*.c; do
-  t=${t#tests/}
+for t in tests/unit/test_*.c tests/physics/test_*.c; do
+  t=$(basename "$t")
   tests+=("$build/tests/${t%.c}")
 done
 echo "asan.sh: make BUILD=$build BIN=$bin CC=$cc CFLAGS='$cflags'"
@@ -103,35 +103,24 @@ done
 if [[ ${ASAN_SKIP_PYTEST:-0} != 1 ]]; then
   py=$root/.venv/bin/python
   [[ -x $py ]] || py=python3
-  # The pytest files take the binary from SPH1D_BIN when they know it;
-  # until then they use ROOT/bin/sph1d with ROOT = their own folder's
-  # parent, so they run from copies in a shadow tree whose bin/sph1d is the
-  # sanitized binary (scripts/ and runs/ are links to the real ones).
-  unpatched=$(for f in tests/*.py; do
+  # Every pytest file takes the binary from SPH1D_BIN: one that names
+  # bin/sph1d without it would test the unsanitized build, so it stops here.
+  unpatched=$(for f in tests/*/*.py; do
     if grep -q '"bin"' "$f" && ! grep -q SPH1D_BIN "$f"; then echo "$f"; fi
   done)
-  if [[ -z $unpatched ]]; then
-    export SPH1D_BIN=$root/$bin/sph1d
-    testdir=tests
-    echo "asan.sh: pytest with SPH1D_BIN=$SPH1D_BIN"
-  else
-    shadow=$root/$build/pytest-root
-    rm -rf "$shadow"
-    mkdir -p "$shadow/tests" "$shadow/bin"
-    cp tests/*.py "$shadow/tests/"
-    ln -s "$root/scripts" "$shadow/scripts"
-    ln -s "$root/runs" "$shadow/runs"
-    ln -s "$root/$bin/sph1d" "$shadow/bin/sph1d"
-    testdir=$shadow/tests
-    echo "asan.sh: pytest on copies in $shadow (bin/sph1d -> $bin/sph1d)"
+  if [[ -n $unpatched ]]; then
+    echo "asan.sh: FAILED: these tests do not read SPH1D_BIN: $unpatched" >&2
+    exit 2
   fi
+  export SPH1D_BIN=$root/$bin/sph1d
+  testdir=$root/tests
+  echo "asan.sh: pytest with SPH1D_BIN=$SPH1D_BIN"
   # From a scratch folder: whatever a broken binary might write to a
   # relative path lands there, not in the work tree.
   scratch=$root/$build/pytest-cwd
   rm -rf "$scratch"
   mkdir -p "$scratch"
-  [[ $testdir == /* ]] || testdir=$root/$testdir
-  select=(--ignore="$testdir/test_golden.py")
+  select=(--ignore="$testdir/regress/test_golden.py")
   mark=${ASAN_PYTEST_MARK-not slow}
   if [[ -n $mark ]]; then select+=(-m "$mark"); fi
   echo "asan.sh: pytest ${select[*]} $*"

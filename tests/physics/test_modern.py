@@ -11,7 +11,7 @@ import pytest
 import sph1d
 from sph1d import ke_period
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # SPH1D_BIN: another build of the binary (scripts/hardening/asan.sh: bin-asan/sph1d).
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 MODERN = ["gradh=1", "hfac=1.0", "alpha=0.8"]  # as in the Makefile's MODERN

@@ -20,7 +20,7 @@ import h5py
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 PARALLEL_MIN_PARTICLES = 4096
 THREADS = (1, 2, 3, 4)

@@ -14,7 +14,7 @@ import pytest
 
 from sph1d import ke_period, load_ev, wave_theory
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # SPH1D_BIN: another build of the binary (scripts/hardening/asan.sh: bin-asan/sph1d).
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 

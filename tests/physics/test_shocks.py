@@ -22,7 +22,7 @@ from sph1d import exact_grid, final_snapshot
 from sph1d.shocks import decompose, find_waves
 from sph1d.snapshots import Snapshot, ev_column, gas_mask, list_snapshots, load_ev, load_snapshot
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # SPH1D_BIN: another build of the binary (scripts/hardening/asan.sh: bin-asan/sph1d).
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 SOD_IN = ROOT / "runs" / "sod.in"

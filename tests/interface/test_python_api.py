@@ -25,7 +25,7 @@ import pytest
 import sph1d
 from sph1d import wave_theory
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # SPH1D_BIN: another build of the binary (scripts/hardening/asan.sh: bin-asan/sph1d).
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 README = ROOT / "README.md"
@@ -136,7 +136,7 @@ def test_example_period_is_what_period_json_holds(example: dict[str, Any],
     p = example["p"]
     assert p["expected"] == 1.0  # (xmax - xmin) / cs
     # runs/wave.in is the spec's fixed-h scheme: its period is 3.6 % short of
-    # 1.0, as the lattice's dispersion relation predicts (tests/test_wave.py)
+    # 1.0, as the lattice's dispersion relation predicts (tests/physics/test_wave.py)
     theory = wave_theory.dispersion_period(100, 1.2)
     assert p["period"] == pytest.approx(theory, rel=1e-2)
     assert abs(p["rel_error"]) < 0.037  # measured 0.0361

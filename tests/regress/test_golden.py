@@ -42,7 +42,7 @@ import h5py
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # SPH1D_BIN: another build of the binary (scripts/hardening/asan.sh: bin-asan/sph1d).
 BIN = Path(os.environ.get("SPH1D_BIN", ROOT / "bin" / "sph1d")).absolute()
 FIELDS = ("x", "v", "h", "rho", "u", "P", "a", "dudt")
@@ -62,9 +62,9 @@ GOLDEN = {
 
 
 # The final snapshot's FIELDS of each case, as the digest was taken from
-# (tests/regress/CASE.npz): to say how far a run that misses its digest is
+# (tests/regress/data/CASE.npz): to say how far a run that misses its digest is
 # from it. The test checks that each file still has its digest.
-REFERENCES = ROOT / "tests" / "regress"
+REFERENCES = ROOT / "tests" / "regress" / "data"
 
 
 def fields_digest(fields: dict[str, np.ndarray]) -> str:
