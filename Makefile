@@ -68,7 +68,7 @@ TEST_BIN = $(addprefix $(BUILD)/tests/,$(basename $(notdir $(TEST_SRC))))
 help:
 	@echo "sph1d targets:"
 	@echo "  make                  build bin/sph1d"
-	@echo "  make test             C unit tests, then the pytest physics tests"
+	@echo "  make test             C tests (tests/unit, tests/physics), then pytest (tests/*/)"
 	@echo "  make regress          the golden digests (with each field's difference when one misses)"
 	@echo "  make test-tools       the tests of the benchmark tools (scripts/perf/tests)"
 	@echo "  make wave             the three linear-wave runs, their periods and plots"
@@ -80,6 +80,8 @@ help:
 	@echo "  make hfac-study       wave period error and Sod velocity bias against hfac"
 	@echo "  make modern           the spec scheme beside gradh = 1 (and the best options)"
 	@echo "  make report           everything above, then runs/report/report.pdf"
+	@echo "  make report-pdf       the PDF alone from the run outputs there are"
+	@echo "  make readme           README.md's and PERFORMANCE.md's tables from the runs"
 	@echo "  make bench            ns/particle/step for N = 1e3..1e7, 1 and 2 threads"
 	@echo "  make bench-fp         floating-point work of 2 threads against 1 (this machine)"
 	@echo "  make bench-pingpong   a cache line's round trip between the two cores"
@@ -343,9 +345,15 @@ $(TEX_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
 	bash scripts/install-deps.sh --report
 	@touch $@
 
-.PHONY: report report-data report-pdf readme-figure
+.PHONY: report report-data report-pdf readme readme-figure
 readme-figure: $(FIG)/sod_profiles.pdf
 	@mkdir -p runs/readme && cp $(FIG)/sod_profiles.png runs/readme/sod_profiles.png
+
+# The README's tables (and PERFORMANCE.md's) from the runs of this build
+# (scripts/report/readme.py); the benchmark's from the last make bench.
+readme: wave sod isoshock modern readme-figure | $(DEPS_STAMP)
+	$(PY) scripts/report/readme.py --readme README.md
+	$(PY) scripts/report/readme.py --readme PERFORMANCE.md
 
 report-data: $(REPORT_DATA)
 
