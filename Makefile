@@ -249,7 +249,7 @@ $(eval $(call RUN,sod_res8,runs/sod.in,dxleft=0.000125 nmax=20000))
 # ---- analysis ----
 FIG = runs/figures
 # the analysis scripts read the package sph1d (scripts/sph1d/)
-SNAP_PY = scripts/sph_snap.py $(wildcard scripts/sph1d/*.py)
+SNAP_PY = $(wildcard scripts/sph1d/*.py)
 
 runs/%/period.json: runs/%/run.json scripts/ke_period.py $(SNAP_PY) | $(DEPS_STAMP)
 	$(PY) scripts/ke_period.py runs/$* > runs/logs/$*.period.log
