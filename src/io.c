@@ -172,10 +172,16 @@ static int write_root_attributes(hid_t file, const struct snapshot *s) {
            attr_double(file, "beta", par->beta) |
            attr_double(file, "hfac", par->hfac) |
            attr_string(file, "version", io_version());
-  if (s->exact)
-    rc |= attr_double(file, "L1_rho", s->L1_rho) |
-          attr_double(file, "L1_v", s->L1_v) |
-          attr_double(file, "L1_P", s->L1_P);
+  if (s->exact) /* the names and meanings: l1.h */
+    rc |= attr_double(file, "L1_rho", s->l1.rho) |
+          attr_double(file, "L1_v", s->l1.v) |
+          attr_double(file, "L1_P", s->l1.P) |
+          attr_double(file, "L1vol_rho", s->l1.vol_rho) |
+          attr_double(file, "L1vol_v", s->l1.vol_v) |
+          attr_double(file, "L1vol_P", s->l1.vol_P) |
+          attr_double(file, "L1_xmin", s->l1.lo) |
+          attr_double(file, "L1_xmax", s->l1.hi) |
+          attr_long(file, "L1_count", s->l1.count);
   return rc ? -1 : 0;
 }
 

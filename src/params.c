@@ -36,22 +36,30 @@ static const struct param_spec TABLE[] = {
     {"amplitude", PARAM_DOUBLE, P_OFF(amplitude), "1e-4", 0, 1, NULL,
      "wave: velocity amplitude in units of cs"},
     {"rhol", PARAM_DOUBLE, P_OFF(rhol), "1", POSITIVE, BIG, NULL,
-     "shocktube: density for x < 0"},
+     "shocktube: density for x < x0"},
     {"vl", PARAM_DOUBLE, P_OFF(vl), "0", -BIG, BIG, NULL,
-     "shocktube: velocity for x < 0"},
+     "shocktube: velocity for x < x0"},
     {"pl", PARAM_DOUBLE, P_OFF(pl), "1", POSITIVE, BIG, NULL,
-     "shocktube: pressure for x < 0 (adiabatic only)"},
+     "shocktube: pressure for x < x0 (adiabatic only)"},
     {"rhor", PARAM_DOUBLE, P_OFF(rhor), "0.125", POSITIVE, BIG, NULL,
-     "shocktube: density for x >= 0"},
+     "shocktube: density for x >= x0"},
     {"vr", PARAM_DOUBLE, P_OFF(vr), "0", -BIG, BIG, NULL,
-     "shocktube: velocity for x >= 0"},
+     "shocktube: velocity for x >= x0"},
     {"pr", PARAM_DOUBLE, P_OFF(pr), "0.1", POSITIVE, BIG, NULL,
-     "shocktube: pressure for x >= 0 (adiabatic only)"},
+     "shocktube: pressure for x >= x0 (adiabatic only)"},
     {"dxleft", PARAM_DOUBLE, P_OFF(dxleft), "0.001", POSITIVE, BIG, NULL,
-     "shocktube: particle spacing for x < 0"},
+     "shocktube: particle spacing for x < x0"},
     {"dxright", PARAM_DOUBLE, P_OFF(dxright), "0", 0, BIG, NULL,
-     "shocktube: spacing for x >= 0; 0 means equal masses "
+     "shocktube: spacing for x >= x0; 0 means equal masses "
      "(dxleft*rhol/rhor)"},
+    {"x0", PARAM_DOUBLE, P_OFF(x0), "0", -BIG, BIG, NULL,
+     "shocktube: position of the diaphragm (xmin < x0 < xmax)"},
+    {"l1xmin", PARAM_DOUBLE, P_OFF(l1xmin), "-1e30", -BIG, BIG, NULL,
+     "left edge of the window of the L1 errors (clipped to the domain: "
+     "the default is xmin)"},
+    {"l1xmax", PARAM_DOUBLE, P_OFF(l1xmax), "1e30", -BIG, BIG, NULL,
+     "right edge of the window of the L1 errors (clipped to the domain: "
+     "the default is xmax)"},
     {"eos", PARAM_CHOICE, P_OFF(eos), "isothermal", 0, 0,
      "isothermal|adiabatic",
      "equation of state: P = cs^2 rho, or P = (gamma-1) rho u (step 17)"},
@@ -437,10 +445,22 @@ int params_check(struct params *p) {
     rc = error_report_key(p->origin[params_find("gamma")], "gamma",
                           "value %g must be > 1 for eos = adiabatic",
                           p->gamma);
-  if (p->problem == PROBLEM_SHOCKTUBE && !(p->xmin < 0 && p->xmax > 0))
-    rc = error_report("%s: the shock tube's diaphragm is at x = 0, so xmin < "
-                      "0 < xmax is needed (xmin = %g, xmax = %g)",
-                      p->origin[params_find("xmin")], p->xmin, p->xmax);
+  if (p->problem == PROBLEM_SHOCKTUBE && !(p->xmin < p->x0 && p->x0 < p->xmax))
+    rc = error_report_key(p->origin[params_find("x0")], "x0",
+                          "value %g is outside the domain: the diaphragm "
+                          "needs xmin < x0 < xmax (xmin = %g, xmax = %g)",
+                          p->x0, p->xmin, p->xmax);
+  if (!(p->l1xmin < p->l1xmax))
+    rc = error_report_key(p->origin[params_find("l1xmax")], "l1xmax",
+                          "value %g must be greater than l1xmin = %g",
+                          p->l1xmax, p->l1xmin);
+  else if (!(p->l1xmin < p->xmax && p->l1xmax > p->xmin))
+    rc = error_report_key(p->origin[params_find(p->l1xmin >= p->xmax
+                                                    ? "l1xmin" : "l1xmax")],
+                          p->l1xmin >= p->xmax ? "l1xmin" : "l1xmax",
+                          "the L1 window [%g, %g] is outside the domain "
+                          "[%g, %g]",
+                          p->l1xmin, p->l1xmax, p->xmin, p->xmax);
   return rc;
 }
 

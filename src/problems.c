@@ -124,8 +124,8 @@ static void place(const struct params *par, struct particles *p, int i,
  * spacing sets the density (step 13). */
 static int shock_setup(const struct params *par, struct particles *p) {
   const double dxl = par->dxleft, dxr = shock_dxright(par);
-  const int nl = spacings_in(-par->xmin, dxl);
-  const int nr = spacings_in(par->xmax, dxr);
+  const int nl = spacings_in(par->x0 - par->xmin, dxl);
+  const int nr = spacings_in(par->xmax - par->x0, dxr);
   const int n = nl + nr;
   if (nl < 1 || nr < 1)
     return error_report("the shock tube needs particles on both sides: "
@@ -136,10 +136,10 @@ static int shock_setup(const struct params *par, struct particles *p) {
   p->n = n;
   p->nghost = 0;
   for (int k = 0; k < nl; k++)
-    place(par, p, k, -(nl - k - 0.5) * dxl, dxl, par->rhol, par->vl,
+    place(par, p, k, par->x0 - (nl - k - 0.5) * dxl, dxl, par->rhol, par->vl,
           par->pl);
   for (int k = 0; k < nr; k++)
-    place(par, p, nl + k, (k + 0.5) * dxr, dxr, par->rhor, par->vr,
+    place(par, p, nl + k, par->x0 + (k + 0.5) * dxr, dxr, par->rhor, par->vr,
           par->pr);
   for (int b = 0; b < par->nbound; b++) { /* step 14 */
     p->type[b] = PARTICLE_BOUNDARY;
@@ -162,7 +162,7 @@ static struct riemann_problem shock_riemann(const struct params *par) {
   rp.gamma = par->gamma;
   rp.cs = par->cs;
   rp.isothermal = iso;
-  rp.x0 = 0.0;
+  rp.x0 = par->x0;
   return rp;
 }
 
@@ -188,7 +188,7 @@ static const struct problem TABLE[] = {
     {"wave", "periodic isothermal linear standing wave (steps 2-12)", 1,
      wave_setup, wave_exact},
     {"shocktube",
-     "Riemann problem with the diaphragm at x = 0 and fixed boundaries "
+     "Riemann problem with the diaphragm at x = x0 and fixed boundaries "
      "(steps 13-20)",
      0, shock_setup, shock_exact},
 };

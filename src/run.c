@@ -8,6 +8,7 @@
 #include "sph/error.h"
 #include "sph/integrate.h"
 #include "sph/io.h"
+#include "sph/l1.h"
 #include "sph/outdir.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
@@ -143,19 +144,6 @@ static void free_exact(struct exact_fields *e) {
 }
 
 /* Mean |SPH - exact| over gas particles. */
-static double l1_error(const struct particles *p, const double *sph,
-                       const double *exact) {
-  double sum = 0.0;
-  int count = 0;
-  for (int i = 0; i < p->n; i++) {
-    if (p->type[i] != PARTICLE_GAS)
-      continue;
-    sum += fabs(sph[i] - exact[i]);
-    count++;
-  }
-  return count ? sum / count : 0.0;
-}
-
 static int write_snapshot_now(struct run_state *r, const char *stem,
                               int index);
 
@@ -174,16 +162,14 @@ static int write_snapshot_now(struct run_state *r, const char *stem,
    * (the pair loop makes its own from the predicted u*, and never reads
    * these arrays): what is written, not the evolution. */
   eos_compute(r->par, &r->p);
-  struct snapshot s = {r->par, &r->p, r->t, r->step, NULL, 0.0, 0.0, 0.0};
+  struct snapshot s = {.par = r->par, .p = &r->p, .time = r->t, .step = r->step};
   if (r->exact.rho) {
     char err[256] = "";
     if (r->prob->exact(r->par, r->t, r->p.x, r->p.n, &r->exact, err,
                        sizeof err) != 0)
       return error_report("exact solution: %s", err);
     s.exact = &r->exact;
-    s.L1_rho = l1_error(&r->p, r->p.rho, r->exact.rho);
-    s.L1_v = l1_error(&r->p, r->p.v, r->exact.v);
-    s.L1_P = l1_error(&r->p, r->p.P, r->exact.P);
+    s.l1 = l1_measure(r->par, &r->p, &r->exact);
   }
   return io_write_snapshot(&s, stem, index);
 }

@@ -5,6 +5,7 @@
 #ifndef SPH_IO_H
 #define SPH_IO_H
 
+#include "sph/l1.h"
 #include "sph/params.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
@@ -15,7 +16,7 @@ struct snapshot {
   double time;
   long step;
   const struct exact_fields *exact; /* NULL when the problem has none */
-  double L1_rho, L1_v, L1_P;        /* mean |SPH - exact| over gas */
+  struct l1_errors l1;              /* with exact: against it (l1.h) */
 };
 
 /* Writes OUTDIR/<stem>_NNNNN.h5 and/or .dat as par->output says.

@@ -34,6 +34,8 @@ struct params {
   double rho0, amplitude;
   double rhol, vl, pl, rhor, vr, pr;
   double dxleft, dxright;
+  double x0;             /* shocktube: the diaphragm */
+  double l1xmin, l1xmax; /* the window of the L1 errors (l1.h) */
   int eos; /* enum eos_kind */
   double cs, gamma;
   int kernel; /* enum kernel_kind */

@@ -201,8 +201,12 @@ def build_regions(snap: Snapshot, waves: list[Wave], nband: float) -> list[Regio
 # ------------------------------------------------------------ statistics --
 
 def region_stats(snap: Snapshot, regions: list[Region], v_star: float) -> list[dict[str, Any]]:
-    """Per region: n, L1 contributions, relative velocity errors."""
+    """Per region: n, L1 contributions, relative velocity errors; over the
+    gas particles in the L1 window (attributes L1_xmin, L1_xmax), as the
+    stored L1 errors are."""
     gas = gas_mask(snap)
+    if "L1_xmin" in snap.attrs:
+        gas &= (snap["x"] >= snap.attrs["L1_xmin"]) & (snap["x"] <= snap.attrs["L1_xmax"])
     x = snap["x"][gas]
     ngas = int(gas.sum())
     err = {q: snap[q][gas] - snap[f"exact_{q}"][gas] for q in QUANTITIES}

@@ -105,6 +105,15 @@ class Snapshot:
         out = {q: float(self.attrs[f"L1_{q}"]) for q in L1_FIELDS if f"L1_{q}" in self.attrs}
         return out or None
 
+    @property
+    def L1vol(self) -> dict[str, float] | None:  # noqa: N802 - the core's name
+        """The volume-weighted L1 errors ``{"rho": L1vol_rho, ...}``:
+        sum |SPH - exact| m / rho over the window's length, the window
+        being ``(attrs["L1_xmin"], attrs["L1_xmax"])`` like ``L1``'s."""
+        out = {q: float(self.attrs[f"L1vol_{q}"]) for q in L1_FIELDS
+               if f"L1vol_{q}" in self.attrs}
+        return out or None
+
     def attr(self, name: str) -> Any:
         """Root attribute ``name``; KeyError naming the file if absent."""
         if name not in self.attrs:

@@ -72,6 +72,24 @@ def test_bad_command_line_words(tmp_path, word, expect):
     assert expect in result.stderr
 
 
+@pytest.mark.parametrize("words, expect", [
+    (["x0=0.5"], ["'x0'", "outside the domain", "xmin < x0 < xmax"]),
+    (["x0=-2"], ["'x0'", "outside the domain"]),
+    (["l1xmin=0.7"], ["'l1xmin'", "L1 window", "outside the domain"]),
+    (["l1xmax=-0.6"], ["'l1xmax'", "L1 window", "outside the domain"]),
+    (["l1xmin=0.2", "l1xmax=0.1"], ["'l1xmax'", "greater than l1xmin"]),
+])
+def test_bad_diaphragm_and_window_are_refused(tmp_path, words, expect):
+    """The Riemann problem's diaphragm and the L1 window must lie in the
+    domain (runs/sod.in: [-0.5, 0.5]); nothing is written."""
+    out = tmp_path / "out"
+    result = run([ROOT / "runs" / "sod.in", *words, f"outdir={out}"], tmp_path)
+    assert result.returncode == 2, result.stderr
+    for fragment in expect:
+        assert fragment in result.stderr, result.stderr
+    assert not out.exists(), "nothing may be written for a bad input"
+
+
 def test_missing_file(tmp_path):
     result = run([tmp_path / "nope.in"], tmp_path)
     assert result.returncode != 0

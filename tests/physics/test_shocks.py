@@ -154,6 +154,39 @@ def test_sod_wave_structure_and_regions(sod: Path, sod_final: Snapshot) -> None:
         assert total == pytest.approx(l1(sod_final, q), rel=1e-12)
 
 
+def test_diaphragm_position_moves_the_whole_problem(sod_final: Snapshot, tmp_path: Path) -> None:
+    """Sod on [0, 1] with x0 = 0.5 is runs/sod.in moved by 0.5: the same
+    particles and steps, and L1 errors equal to round-off (positions differ
+    in the last bits, as x0 + offset is rounded)."""
+    moved = final_snapshot(run_ok(SOD_IN, tmp_path / "moved", "xmin=0", "xmax=1", "x0=0.5"))
+    assert moved.attrs["step"] == sod_final.attrs["step"]
+    np.testing.assert_allclose(moved["x"] - 0.5, sod_final["x"], rtol=0, atol=1e-12)
+    for q in ("rho", "v", "P"):
+        assert l1(moved, q) == pytest.approx(l1(sod_final, q), rel=1e-9)
+    assert (moved.attrs["L1_xmin"], moved.attrs["L1_xmax"]) == (0.0, 1.0)
+
+
+def test_l1_window_and_volume_weighted_l1(sod_final: Snapshot, tmp_path: Path) -> None:
+    """The L1 attributes over a window, by their definitions (l1.h): the
+    mean over the gas particles in [l1xmin, l1xmax], and sum |d| m/rho over
+    the window's length; by default the window is the domain."""
+    assert (sod_final.attrs["L1_xmin"], sod_final.attrs["L1_xmax"]) == (-0.5, 0.5)
+    win = final_snapshot(run_ok(SOD_IN, tmp_path / "win", "l1xmin=-0.25", "l1xmax=0.3"))
+    for snap, lo, hi in ((sod_final, -0.5, 0.5), (win, -0.25, 0.3)):
+        inside = gas_mask(snap) & (snap["x"] >= lo) & (snap["x"] <= hi)
+        assert snap.attrs["L1_count"] == np.count_nonzero(inside)
+        volume = snap["m"][inside] / snap["rho"][inside]
+        for q in ("rho", "v", "P"):
+            d = np.abs(snap[q][inside] - snap[f"exact_{q}"][inside])
+            assert l1(snap, q) == pytest.approx(d.mean(), rel=1e-12)
+            assert snap.L1vol[q] == pytest.approx(np.sum(d * volume) / (hi - lo), rel=1e-12)
+    # The window cuts off undisturbed gas (|x| > 0.3 at t = 0.2 is
+    # untouched only on the right), so its particle mean is larger.
+    assert l1(win, "rho") > l1(sod_final, "rho")
+    # The run itself is the same: the window only changes what is measured.
+    np.testing.assert_array_equal(win["rho"], sod_final["rho"])
+
+
 def test_snapshots_reach_tmax(sod: Path) -> None:
     """The last snapshot is written at tmax exactly (the time attribute)."""
     last = load_snapshot(list_snapshots(sod)[-1])
