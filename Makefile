@@ -291,6 +291,12 @@ $(FIG)/sod_viscosity.pdf: runs/sod_a0_b0/run.json runs/sod_a0_b2/run.json runs/s
 	$(PY) scripts/plot_viscosity.py --runs runs/sod_a0_b0 runs/sod_a0_b2 runs/sod \
 	  --labels 'α=0, β=0' 'α=0, β=2' 'α=1, β=2' --figdir $(FIG) > /dev/null
 
+# Spec step 16: the energy of the three Sod runs against time.
+$(FIG)/sod_energy.pdf: runs/sod_a0_b0/run.json runs/sod_a0_b2/run.json runs/sod/run.json \
+                       scripts/plot_energy.py $(SNAP_PY)
+	$(PY) scripts/plot_energy.py --runs runs/sod_a0_b0 runs/sod_a0_b2 runs/sod \
+	  --labels 'α=0, β=0' 'α=0, β=2' 'α=1, β=2' --figdir $(FIG) > /dev/null
+
 runs/%/regions.json: runs/%/run.json scripts/shock_regions.py $(SHOCK_PY)
 	$(PY) scripts/shock_regions.py runs/$* > runs/logs/$*.regions.log
 
@@ -329,7 +335,7 @@ modern: $(MODERN_SUMMARY)
 .PHONY: sod isoshock sod-convergence hfac-study
 hfac-study: $(HFAC_STUDY)
 sod: $(FIG)/sod_profiles.pdf $(FIG)/sod_a0_b0_profiles.pdf $(FIG)/sod_a0_b2_profiles.pdf \
-     $(FIG)/sod_viscosity.pdf runs/sod/regions.json
+     $(FIG)/sod_viscosity.pdf $(FIG)/sod_energy.pdf runs/sod/regions.json
 isoshock: $(FIG)/isoshock_profiles.pdf runs/isoshock/regions.json
 sod-convergence: $(SOD_CONV)
 
