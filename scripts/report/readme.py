@@ -116,8 +116,8 @@ def bench_block() -> list[str]:
         rows.append(row + [f"{one['peak_bytes_per_particle']:.0f}"])
     lines = table(["N", "1 thread", "2 threads", "speed-up", "2 threads, passive", "speed-up",
                    "bytes/particle"], rows)
-    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']} "
-              f"({b['version']}). Targets judged by `make bench`:", ""]
+    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']}. "
+              "Targets judged by `make bench`:", ""]
     for t in b["targets"]:
         figs = ", ".join((f["label"] + " " if f["label"] else "") + g(f["value"], 3)
                          for f in t["figures"])
