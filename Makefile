@@ -58,8 +58,9 @@ LIB_SRC = $(filter-out src/main.c,$(wildcard src/*.c))
 LIB_OBJ = $(LIB_SRC:src/%.c=$(BUILD)/%.o)
 # The C tests: unit tests (tests/unit) and whole-code physics tests
 # (tests/physics); check.h and sim.h, shared, are in tests/.
-TEST_SRC = $(wildcard tests/unit/test_*.c tests/physics/test_*.c)
-TEST_BIN = $(addprefix $(BUILD)/tests/,$(basename $(notdir $(TEST_SRC))))
+UNIT_BIN = $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
+PHYSICS_BIN = $(patsubst tests/physics/%.c,$(BUILD)/tests/%,$(wildcard tests/physics/test_*.c))
+TEST_BIN = $(UNIT_BIN) $(PHYSICS_BIN)
 
 .DEFAULT_GOAL := all
 .PHONY: all help test test-c test-py clean clean-runs deps FORCE
@@ -110,7 +111,7 @@ $(BUILD)/git-revision: FORCE | $(BUILD)
 $(BUILD)/io.o: $(BUILD)/git-revision
 $(BUILD)/io.o: EXTRA_CFLAGS += -DSPH_GIT_REVISION='"$(GIT_REV)"'
 
-$(BUILD) $(BIN) $(BUILD)/tests:
+$(BUILD) $(BIN) $(BUILD)/tests/unit $(BUILD)/tests/physics:
 	@mkdir -p $@
 
 $(BUILD)/%.o: src/%.c | $(BUILD) $(DEPS_STAMP)
@@ -119,13 +120,18 @@ $(BUILD)/%.o: src/%.c | $(BUILD) $(DEPS_STAMP)
 $(BIN)/sph1d: $(BUILD)/main.o $(LIB_OBJ) | $(BIN)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
 
-$(BUILD)/tests/%.o: tests/unit/%.c | $(BUILD)/tests $(DEPS_STAMP)
+# Objects (and their .d files) in a folder per kind, the programs in
+# $(BUILD)/tests.
+$(BUILD)/tests/unit/%.o: tests/unit/%.c | $(BUILD)/tests/unit $(DEPS_STAMP)
 	$(CC) $(ALL_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
-$(BUILD)/tests/%.o: tests/physics/%.c | $(BUILD)/tests $(DEPS_STAMP)
+$(BUILD)/tests/physics/%.o: tests/physics/%.c | $(BUILD)/tests/physics $(DEPS_STAMP)
 	$(CC) $(ALL_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(LIB_OBJ)
+$(UNIT_BIN): $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(LIB_OBJ)
+	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
+
+$(PHYSICS_BIN): $(BUILD)/tests/%: $(BUILD)/tests/physics/%.o $(LIB_OBJ)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
 
 test-c: $(TEST_BIN)
@@ -443,7 +449,7 @@ wave: $(WAVE_FIGS)
 wave-convergence: $(WAVE_CONV)
 wave-viscosity: $(WAVE_VISC)
 
--include $(wildcard $(BUILD)/*.d $(BUILD)/tests/*.d)
+-include $(wildcard $(BUILD)/*.d $(BUILD)/tests/*/*.d)
 
 clean-runs:
 	rm -rf $(filter-out runs/%.in runs/readme,$(wildcard runs/*))

@@ -13,7 +13,6 @@ Writes DIR/NAME.png and .pdf (NAME defaults to sod_energy).
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -23,7 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sph1d.plotting import run_and_report, save_figure  # noqa: E402
+from sph1d.plotting import run_and_report, run_labels, runs_arguments, save_figure  # noqa: E402
 from sph1d.snapshots import ev_column, load_ev, run_name  # noqa: E402
 
 DEFAULT_NAME = "sod_energy"
@@ -59,15 +58,9 @@ def make_figure(outdirs: list[Path], labels: list[str], figdir: Path, name: str)
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Relative change of the total energy "
-                                     "of shock-tube runs against time.")
-    parser.add_argument("--runs", nargs="+", type=Path, required=True, metavar="OUTDIR")
-    parser.add_argument("--labels", nargs="+", default=None,
-                        help="legend names, one per run (default: folder names)")
-    parser.add_argument("--figdir", type=Path, required=True)
-    parser.add_argument("--name", default=DEFAULT_NAME, help=f"file name (default {DEFAULT_NAME})")
-    args = parser.parse_args(argv)
-    labels = args.labels or [run_name(d) for d in args.runs]
+    args = runs_arguments("Relative change of the total energy of shock-tube runs "
+                          "against time.", DEFAULT_NAME).parse_args(argv)
+    labels = run_labels(args)
     return run_and_report("plot_energy.py", lambda: make_figure(
         args.runs, labels, args.figdir, args.name))
 

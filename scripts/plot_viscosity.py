@@ -25,7 +25,6 @@ Writes DIR/NAME.png and .pdf (NAME defaults to sod_viscosity).
 
 from __future__ import annotations
 
-import argparse
 import subprocess
 import sys
 import warnings
@@ -40,10 +39,10 @@ import numpy as np  # noqa: E402
 
 from plot_shock import axis_label, eos_text  # noqa: E402
 from sph1d.core import exact_grid  # noqa: E402
-from sph1d.plotting import run_and_report, save_figure  # noqa: E402
+from sph1d.plotting import run_and_report, run_labels, runs_arguments, save_figure  # noqa: E402
 from sph1d.shocks import band_halfwidth, find_waves  # noqa: E402
 from sph1d.snapshots import (Snapshot, crash_files, gas_mask, list_snapshots,  # noqa: E402
-                             load_snapshot, run_name, snapshot_at)
+                             load_snapshot, snapshot_at)
 
 DEFAULT_NAME = "sod_viscosity"
 FULL_PANELS = ("rho", "v", "P")
@@ -240,17 +239,12 @@ def make_figure(outdirs: list[Path], labels: list[str], figdir: Path, time: floa
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description="Sod runs with different viscosity "
-                                     "parameters against the exact solution.")
-    parser.add_argument("--runs", nargs="+", type=Path, required=True, metavar="OUTDIR")
-    parser.add_argument("--labels", nargs="+", default=None,
-                        help="legend names, one per run (default: folder names)")
-    parser.add_argument("--figdir", type=Path, required=True)
+    parser = runs_arguments("Sod runs with different viscosity parameters against the "
+                            "exact solution.", DEFAULT_NAME)
     parser.add_argument("--time", type=float, default=None,
                         help="snapshot time (default: latest time all runs have)")
-    parser.add_argument("--name", default=DEFAULT_NAME, help=f"file name (default {DEFAULT_NAME})")
     args = parser.parse_args(argv)
-    labels = args.labels or [run_name(d) for d in args.runs]
+    labels = run_labels(args)
     return run_and_report("plot_viscosity.py", lambda: make_figure(
         args.runs, labels, args.figdir, args.time, args.name))
 
