@@ -777,15 +777,15 @@ static int gradh_blocks(const struct params *par, struct particles *p) {
   return first_failed;
 }
 
-/* Every particle's h to htol. With periodic ghosts chosen for the h at the
+/* Every particle's h to htol. With ghosts chosen for the h at the
  * start, a particle whose h grew past them is solved again with ghosts
  * for the new h. Returns 0, or -1 with a message. */
-static int density_solve_gradh(const struct params *par, int periodic,
+static int density_solve_gradh(const struct params *par, int ghosts,
                                struct particles *p) {
   const int n = p->n;
   for (int attempt = 0; attempt < 8; attempt++) {
     const double reach_h = particles_max_h(p);
-    if (periodic && ghosts_update(p, par->xmin, par->xmax) != 0)
+    if (ghosts && ghosts_update(p, par->xmin, par->xmax) != 0)
       return -1;
     int first_failed = n;
     if (p->nghost == 0) {
@@ -809,26 +809,26 @@ static int density_solve_gradh(const struct params *par, int periodic,
                           "iterations",
                           p->id[first_failed], p->x[first_failed], par->htol,
                           (int)NEWTON_MAX_ITER);
-    if (!periodic || particles_max_h(p) <= reach_h) {
+    if (!ghosts || particles_max_h(p) <= reach_h) {
       density_measure_widths(p);
       return 0;
     }
   }
-  return error_report("h keeps growing past the periodic ghosts");
+  return error_report("h keeps growing past the ghosts");
 }
 
-int density_compute(const struct params *par, int periodic,
+int density_compute(const struct params *par, int ghosts,
                     struct particles *p) {
   if (par->gradh)
-    return density_solve_gradh(par, periodic, p);
-  if (!periodic) { /* (7) then (1), nh_iter times, block by block */
+    return density_solve_gradh(par, ghosts, p);
+  if (!ghosts) { /* (7) then (1), nh_iter times, block by block */
     if (par->varh)
       density_blocks(par->hfac, p, par->nh_iter, 1);
     else
       density_blocks(0.0, p, 1, 0);
     return 0;
   }
-  /* With periodic ghosts, each sweep needs the ghosts chosen anew for the
+  /* With ghosts, each sweep needs the ghosts chosen anew for the
    * h of the sweep before, so the sweeps stay separate. */
   const int iterations = par->varh ? par->nh_iter : 1;
   for (int k = 0; k < iterations; k++) {

@@ -24,15 +24,25 @@ static void switch_rates(const struct params *par, struct particles *p) {
     avswitch_rates(par, p, b * STENCIL_BLOCK, stencil_block_stop(p->n, b));
 }
 
+/* 1 if the run has ghosts: periodic ones (step 5), or mirror images in
+ * reflecting walls (boundary = wall), which p->ghost_mirror says. */
+static int set_ghosts(const struct params *par, const struct problem *prob,
+                      struct particles *p) {
+  const int walls = !prob->periodic && par->boundary == BOUNDARY_WALL;
+  p->ghost_mirror = walls;
+  return prob->periodic || walls;
+}
+
 int derivs(const struct params *par, const struct problem *prob,
            struct particles *p, enum force_store store) {
   set_kernel(par, p);
+  const int ghosts = set_ghosts(par, prob, p);
   if (prob->periodic)
     ghosts_wrap(p, par->xmin, par->xmax); /* step 5 */
   particles_sort(p);
-  if (density_compute(par, prob->periodic, p) != 0) /* (1), (7) */
+  if (density_compute(par, ghosts, p) != 0) /* (1), (7) */
     return -1;
-  if (prob->periodic)
+  if (ghosts)
     ghosts_refresh(p); /* the ghosts copy h, rho, ... from their originals */
   neighbours_prepare(p);
   force_compute(par, p, store); /* (2), (8)-(10), with (6)/(17) inside */

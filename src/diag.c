@@ -14,6 +14,7 @@ static const struct {
     {"etot", offsetof(struct diag_row, etot)},
     {"px", offsetof(struct diag_row, px)},
     {"rhomax", offsetof(struct diag_row, rhomax)},
+    {"ebound", offsetof(struct diag_row, ebound)},
 };
 enum { NCOLUMNS = sizeof COLUMNS / sizeof COLUMNS[0] };
 
@@ -74,7 +75,7 @@ struct diag_row diag_row_of(struct diag_sums s, long step, double t,
                             double dt) {
   const struct diag_row row = {(double)step, t,           dt,   s.ekin,
                                s.etherm,     s.ekin + s.etherm, s.px,
-                               s.rhomax};
+                               s.rhomax,     0.0};
   return row;
 }
 

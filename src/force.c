@@ -590,6 +590,23 @@ static void force_of(const struct params *par, const struct particles *p,
   }
 }
 
+/* Sum over the block's boundary particles of m (v a + du/dt), with the a
+ * and du/dt the pair loop found for them: what the gas gives them per unit
+ * time. Each pair's terms of (2) and (10) conserve m (v^2/2 + u) between
+ * its two particles, so the gas's energy changes at minus this rate when
+ * the boundary particles' rates are set to 0 (step 14). In index order: the
+ * same sum on any number of threads. */
+static double block_boundary_power(const struct particles *p,
+                                   const struct force_block *blk) {
+  double power = 0.0;
+  for (int k = 0; k < blk->end - blk->start; k++) {
+    const int i = blk->start + k;
+    if (p->type[i] != PARTICLE_GAS)
+      power += p->m[i] * (p->v[i] * blk->a[k] + blk->dudt[k]);
+  }
+  return power;
+}
+
 /* a, du/dt, v_sig and div v of the block's particles (a = du/dt = 0 for
  * boundary particles, step 14), and the block's timestep rates from them.
  * v_sig and div v go to p's arrays if store_all, else to scratch. The
@@ -622,6 +639,7 @@ static void force_block_store(const struct params *par, struct particles *p,
   }
   p->timestep_rates[s / STENCIL_BLOCK] =
       timestep_rates_of_arrays(type, vsig, a, p->hinv + s, len); /* from L1 */
+  p->boundary_power[s / STENCIL_BLOCK] = block_boundary_power(p, blk);
 }
 
 /* Block b: its sums, then a, du/dt, v_sig and div v of its particles. */
@@ -650,4 +668,11 @@ void force_compute(const struct params *par, struct particles *p,
   for (int b = 0; b < nblocks; b++)
     force_block_compute(par, p, b, store_all);
   p->vsig_divv_current = store_all;
+}
+
+double force_boundary_power(const struct particles *p) {
+  double power = 0.0;
+  for (int b = 0; b < stencil_blocks(p->n); b++)
+    power += p->boundary_power[b];
+  return power;
 }

@@ -14,6 +14,8 @@ void ghosts_wrap(struct particles *p, double xmin, double xmax) {
   }
 }
 
+/* Ghost g of real particle src: shifted by `shift` (periodic), or its
+ * mirror image x -> 2 wall - x, v -> -v (a reflecting wall). */
 static void add_ghost(struct particles *p, int src, double shift) {
   const int g = p->n + p->nghost++;
   particles_copy(p, g, src);
@@ -21,7 +23,51 @@ static void add_ghost(struct particles *p, int src, double shift) {
   p->ghost_of[g] = src;
 }
 
+static void add_mirror(struct particles *p, int src, double wall) {
+  const int g = p->n + p->nghost++;
+  particles_copy(p, g, src);
+  p->x[g] = 2.0 * wall - p->x[src];
+  p->v[g] = -p->v[src];
+  p->ghost_of[g] = src;
+}
+
+static int no_room(const struct particles *p, int count, const char *kind) {
+  return error_report("key 'nmax': value %d has no room for %d %s ghosts "
+                      "beside n = %d real particles (set nmax >= %d)",
+                      p->capacity, count, kind, p->n, p->n + count);
+}
+
+/* Mirror ghosts for walls at xmin and xmax: the images of the real
+ * particles within the kernel's reach of a wall, in increasing x (the left
+ * wall's images of particles k = last ... 0, then the right wall's). */
+static int mirrors_update(struct particles *p, double xmin, double xmax) {
+  const int n = p->n;
+  const double reach = p->support * particles_max_h(p);
+  if (p->x[0] < xmin || p->x[n - 1] > xmax) {
+    const int i = p->x[0] < xmin ? 0 : n - 1;
+    return error_report("particle id %d (x = %.10g) has gone through the "
+                        "wall at x = %g (boundary = wall)",
+                        p->id[i], p->x[i], p->x[0] < xmin ? xmin : xmax);
+  }
+  int left = 0; /* images 2 xmin - x_k within reach of x[0] */
+  while (left < n && p->x[left] + p->x[0] - 2.0 * xmin < reach)
+    left++;
+  int right = 0; /* images 2 xmax - x_k within reach of x[n-1] */
+  while (right < n && 2.0 * xmax - p->x[n - 1 - right] - p->x[n - 1] < reach)
+    right++;
+  if (n + left + right > p->capacity)
+    return no_room(p, left + right, "mirror");
+  p->nghost = 0;
+  for (int k = left - 1; k >= 0; k--)
+    add_mirror(p, k, xmin);
+  for (int k = n - 1; k >= n - right; k--)
+    add_mirror(p, k, xmax);
+  return 0;
+}
+
 int ghosts_update(struct particles *p, double xmin, double xmax) {
+  if (p->ghost_mirror)
+    return mirrors_update(p, xmin, xmax);
   const int n = p->n;
   const double length = xmax - xmin;
   const double reach = p->support * particles_max_h(p);
@@ -40,9 +86,7 @@ int ghosts_update(struct particles *p, double xmin, double xmax) {
                         "smaller hfac",
                         length, reach);
   if (n + count > p->capacity)
-    return error_report("key 'nmax': value %d has no room for %d periodic "
-                        "ghosts beside n = %d real particles (set nmax >= %d)",
-                        p->capacity, count, n, n + count);
+    return no_room(p, count, "periodic");
   p->nghost = 0;
   for (int k = first_left; k < n; k++)
     add_ghost(p, k, -length);
@@ -57,6 +101,8 @@ void ghosts_refresh(struct particles *p) {
     const int src = p->ghost_of[g];
     particles_copy(p, g, src);
     p->x[g] = x;
+    if (p->ghost_mirror)
+      p->v[g] = -p->v[src];
     p->ghost_of[g] = src;
   }
 }

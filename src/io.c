@@ -171,7 +171,9 @@ static int write_root_attributes(hid_t file, const struct snapshot *s) {
            attr_double(file, "alpha", par->alpha) |
            attr_double(file, "beta", par->beta) |
            attr_double(file, "hfac", par->hfac) |
-           attr_string(file, "version", io_version());
+           attr_string(file, "version", io_version()) |
+           attr_double(file, "ebound", s->ebound) |
+           attr_double(file, "boundary_power", s->boundary_power);
   if (s->exact) /* the names and meanings: l1.h */
     rc |= attr_double(file, "L1_rho", s->l1.rho) |
           attr_double(file, "L1_v", s->l1.v) |
@@ -311,6 +313,23 @@ static int read_dataset(hid_t file, const struct output_field *f,
   H5Dclose(set);
   H5_TRY(status);
   return 0;
+}
+
+int io_read_ledger(const char *path, double *ebound, double *power) {
+  *ebound = *power = 0.0;
+  const hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    return error_report("cannot open snapshot '%s'", path);
+  char text[64];
+  int rc = 0;
+  if (H5Aexists(file, "ebound") > 0 && H5Aexists(file, "boundary_power") > 0) {
+    rc |= attr_as_text(file, "ebound", text, sizeof text);
+    *ebound = strtod(text, NULL);
+    rc |= attr_as_text(file, "boundary_power", text, sizeof text);
+    *power = strtod(text, NULL);
+  }
+  H5Fclose(file);
+  return rc ? error_report("'%s': cannot read its ebound", path) : 0;
 }
 
 int io_read_particles(const char *path, struct particles *p, double *time,

@@ -108,8 +108,14 @@ static const struct param_spec TABLE[] = {
      "v_sig = (c_a + c_b - beta v_ab.r_ab)/2 and the kernel gradients "
      "averaged with their Omega, its heating in du/dt, and the conductivity "
      "alphau in the same averages: Monaghan 1997, Price 2012 sec. 4)"},
+    {"boundary", PARAM_CHOICE, P_OFF(boundary), "fixed", 0, 0,
+     "fixed|moving|wall",
+     "shocktube: the ends: nbound particles held at v = 0 (step 14), "
+     "nbound particles moving with their side's initial state, or "
+     "reflecting walls at xmin and xmax"},
     {"nbound", PARAM_INT, P_OFF(nbound), "6", 0, 1000000, NULL,
-     "shocktube: fixed boundary particles at each end (step 14)"},
+     "shocktube: boundary particles at each end (step 14; boundary = "
+     "fixed or moving)"},
     {"tmax", PARAM_DOUBLE, P_OFF(tmax), "1", POSITIVE, BIG, NULL,
      "end time of the run"},
     {"dtout", PARAM_DOUBLE, P_OFF(dtout), "0.05", POSITIVE, BIG, NULL,
@@ -484,7 +490,8 @@ int params_check_setup(const struct params *p, int n, int nghost_max) {
                             "particles and needs room for %d ghosts (set "
                             "nmax >= %d)",
                             p->nmax, n, nghost_max, n + nghost_max);
-  if (p->problem == PROBLEM_SHOCKTUBE && 2 * p->nbound >= n)
+  if (p->problem == PROBLEM_SHOCKTUBE && p->boundary != BOUNDARY_WALL &&
+      2 * p->nbound >= n)
     return error_report_key(p->origin[params_find("nbound")], "nbound",
                             "value %d must be smaller than half of n = %d",
                             p->nbound, n);

@@ -66,6 +66,7 @@ int particles_alloc(struct particles *p, int capacity) {
     ok &= (*block_field(p, k) = calloc(nblocks, sizeof(int))) != NULL;
   ok &= (p->timestep_rates = calloc(nblocks, sizeof *p->timestep_rates)) !=
         NULL;
+  ok &= (p->boundary_power = calloc(nblocks, sizeof(double))) != NULL;
   const size_t ndiag = (size_t)capacity / DIAG_BLOCK + 1; /* never 0 */
   ok &= (p->block_sums = calloc(ndiag, sizeof *p->block_sums)) != NULL;
   if (!ok) {
@@ -90,8 +91,10 @@ void particles_free(struct particles *p) {
     *block_field(p, k) = NULL;
   }
   free(p->timestep_rates);
+  free(p->boundary_power);
   free(p->block_sums);
   p->timestep_rates = NULL;
+  p->boundary_power = NULL;
   p->block_sums = NULL;
 }
 

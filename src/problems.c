@@ -131,21 +131,31 @@ static int shock_setup(const struct params *par, struct particles *p) {
     return error_report("the shock tube needs particles on both sides: "
                         "dxleft = %g, dxright = %g for xmin = %g, xmax = %g",
                         dxl, dxr, par->xmin, par->xmax);
-  if (check_fits(par, n, 0) < 0)
+  const int walls = par->boundary == BOUNDARY_WALL;
+  if (check_fits(par, n, walls ? ghost_room(par) : 0) < 0)
     return -1;
   p->n = n;
   p->nghost = 0;
+  /* Half a spacing from the diaphragm on each side (step 13); with walls,
+   * half a spacing from each wall instead, so that a wall and its mirror
+   * images continue the lattice, and what does not divide into spacings is
+   * left at the diaphragm. */
+  const double left_end = walls ? par->xmin + nl * dxl : par->x0;
+  const double right_start = walls ? par->xmax - nr * dxr : par->x0;
   for (int k = 0; k < nl; k++)
-    place(par, p, k, par->x0 - (nl - k - 0.5) * dxl, dxl, par->rhol, par->vl,
-          par->pl);
+    place(par, p, k, left_end - (nl - k - 0.5) * dxl, dxl, par->rhol,
+          par->vl, par->pl);
   for (int k = 0; k < nr; k++)
-    place(par, p, nl + k, par->x0 + (k + 0.5) * dxr, dxr, par->rhor, par->vr,
-          par->pr);
-  for (int b = 0; b < par->nbound; b++) { /* step 14 */
+    place(par, p, nl + k, right_start + (k + 0.5) * dxr, dxr, par->rhor,
+          par->vr, par->pr);
+  const int nbound = walls ? 0 : par->nbound; /* walls: mirror ghosts */
+  for (int b = 0; b < nbound; b++) { /* step 14 */
     p->type[b] = PARTICLE_BOUNDARY;
     p->type[n - 1 - b] = PARTICLE_BOUNDARY;
-    p->v[b] = 0.0;
-    p->v[n - 1 - b] = 0.0;
+    if (par->boundary == BOUNDARY_FIXED) {
+      p->v[b] = 0.0;
+      p->v[n - 1 - b] = 0.0;
+    } /* moving: they keep their side's v (and a = du/dt = 0: force.c) */
   }
   return n;
 }
@@ -188,7 +198,8 @@ static const struct problem TABLE[] = {
     {"wave", "periodic isothermal linear standing wave (steps 2-12)", 1,
      wave_setup, wave_exact},
     {"shocktube",
-     "Riemann problem with the diaphragm at x = x0 and fixed boundaries "
+     "Riemann problem with the diaphragm at x = x0; fixed or moving "
+     "boundary particles, or reflecting walls "
      "(steps 13-20)",
      0, shock_setup, shock_exact},
 };

@@ -4,6 +4,7 @@
 #include "sph/derivs.h"
 #include "sph/diag.h"
 #include "sph/eos.h"
+#include "sph/force.h"
 #include "sph/health.h"
 #include "sph/error.h"
 #include "sph/integrate.h"
@@ -68,6 +69,10 @@ struct run_state {
   int next_snapshot; /* index of the next snapshot */
   FILE *ev;
   long steps_run;       /* steps taken by this process (not a restart's) */
+  /* The energy ledger of the boundary particles (ev.txt's ebound): what
+   * they have given the gas since t = 0, and the rate at which the gas
+   * gave them energy at the last derivs (force_boundary_power). */
+  double ebound, boundary_power;
   double write_seconds; /* time spent writing snapshots */
 };
 
@@ -91,6 +96,20 @@ static double ns_per_particle_step(const struct run_summary *s) {
          ((double)r->p.n * (double)r->steps_run);
 }
 
+/* The warning of a set-up that runs but is probably not what was meant,
+ * or NULL: fixed boundary particles (v = 0, step 14) beside gas that
+ * moves, which then meets them as walls that launch waves into the tube
+ * and do work on it (boundary = moving keeps the gas's velocity). */
+static const char *setup_warning(const struct params *par) {
+  if (par->problem == PROBLEM_SHOCKTUBE && par->boundary == BOUNDARY_FIXED &&
+      par->nbound > 0 && (par->vl != 0.0 || par->vr != 0.0))
+    return "the boundary particles are held at v = 0 (boundary = fixed) "
+           "while the gas beside them moves (vl or vr is not 0): they act as "
+           "walls and launch waves into the tube; boundary = moving keeps "
+           "the gas's velocity";
+  return NULL;
+}
+
 static void write_run_json(FILE *f, const void *data) {
   const struct run_summary *s = data;
   const struct run_state *r = s->run;
@@ -101,11 +120,14 @@ static void write_run_json(FILE *f, const void *data) {
           "  \"wall_seconds\": %.6f,\n  \"evolve_seconds\": %.6f,\n"
           "  \"write_seconds\": %.6f,\n  \"snapshots_written\": %d,\n"
           "  \"threads\": %d,\n  \"ns_per_particle_step\": %.6g,\n"
-          "  \"peak_rss_bytes\": %ld,\n  \"peak_bytes_per_particle\": %.6g\n}\n",
+          "  \"peak_rss_bytes\": %ld,\n  \"peak_bytes_per_particle\": %.6g,\n",
           io_version(), r->p.n, r->step, r->steps_run, r->t, s->wall,
           s->evolve, r->write_seconds, r->next_snapshot, thread_count(),
           ns_per_particle_step(s), rss * 1024L,
           r->p.n > 0 ? rss * 1024.0 / r->p.n : 0.0);
+  const char *warning = setup_warning(r->par);
+  fprintf(f, "  \"warnings\": [%s%s%s]\n}\n", warning ? "\"" : "",
+          warning ? warning : "", warning ? "\"" : "");
 }
 
 /* The exact solution, if the problem has one for these parameters (an
@@ -162,7 +184,8 @@ static int write_snapshot_now(struct run_state *r, const char *stem,
    * (the pair loop makes its own from the predicted u*, and never reads
    * these arrays): what is written, not the evolution. */
   eos_compute(r->par, &r->p);
-  struct snapshot s = {.par = r->par, .p = &r->p, .time = r->t, .step = r->step};
+  struct snapshot s = {.par = r->par, .p = &r->p, .time = r->t, .step = r->step,
+                       .ebound = r->ebound, .boundary_power = r->boundary_power};
   if (r->exact.rho) {
     char err[256] = "";
     if (r->prob->exact(r->par, r->t, r->p.x, r->p.n, &r->exact, err,
@@ -316,7 +339,11 @@ static int evolve(struct run_state *r) {
     r->step++;
     r->steps_run++;
     r->t = lands ? target : r->t + dt;
-    const struct diag_row row = diag_row_of(checks.sums, r->step, r->t, dt);
+    const double power = force_boundary_power(&r->p);
+    r->ebound -= 0.5 * dt * (r->boundary_power + power); /* as (6) */
+    r->boundary_power = power;
+    struct diag_row row = diag_row_of(checks.sums, r->step, r->t, dt);
+    row.ebound = r->ebound;
     if (log_row(r, &row) != 0 || (!checks.healthy && check_health(r) != 0))
       return -1;
     dt_cfl = checks.dt_cfl;
@@ -344,10 +371,13 @@ static int start(struct run_state *r) {
     return -1;
   printf(" set-up: problem %s, n = %d particles (nmax = %d)\n",
          r->prob->name, r->p.n, r->par->nmax);
+  if (setup_warning(r->par))
+    fprintf(stderr, "sph1d: warning: %s\n", setup_warning(r->par));
   if (alloc_exact(r) != 0)
     return error_report("out of memory for the exact solution");
   if (derivs(r->par, r->prob, &r->p, FORCE_STORE_ALL) != 0)
     return -1;
+  r->boundary_power = force_boundary_power(&r->p);
   /* Nothing is written before the input and the set-up have passed. */
   if (outdir_prepare(r->par) != 0 ||
       outdir_write_text(r->par->outdir, "params.used", write_params_used,
@@ -376,6 +406,7 @@ static int resume(struct run_state *r, const char *snapshot) {
                         snapshot);
   if (allocate(r) != 0 ||
       io_read_particles(snapshot, &r->p, &r->t, &r->step) != 0 ||
+      io_read_ledger(snapshot, &r->ebound, &r->boundary_power) != 0 ||
       alloc_exact(r) != 0)
     return -1;
   printf(" restart: %s at t = %.17g, step %ld, n = %d\n", snapshot, r->t,

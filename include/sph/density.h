@@ -16,10 +16,11 @@ void density_update_h(const struct params *par, struct particles *p);
 /* The density step of derivs: (1) with fixed h; with varh the iteration
  * "h from (7), then rho from (1)" done nh_iter times, starting from the
  * density of the previous call (or of the set-up); with gradh h and rho
- * solved together (Price 2012, sec. 2.3), with Omega. Periodic ghosts are
- * chosen again before every sum. Also the stencil widths of the pair loop
- * (stencil.h). Returns 0 or -1 (h did not converge, ghosts). */
-int density_compute(const struct params *par, int periodic,
+ * solved together (Price 2012, sec. 2.3), with Omega. With ghosts
+ * (periodic, or mirror images: ghosts.h) they are chosen again before
+ * every sum. Also the stencil widths of the pair loop (stencil.h).
+ * Returns 0 or -1 (h did not converge, ghosts). */
+int density_compute(const struct params *par, int ghosts,
                     struct particles *p);
 
 #endif

@@ -16,6 +16,9 @@ struct diag_row {
   double etot;   /* ekin + etherm */
   double px;     /* sum m v */
   double rhomax; /* largest density */
+  double ebound; /* energy given to the particles by the boundary particles
+                  * since t = 0, their work and heat (force.h): etot - ebound
+                  * is conserved for every boundary kind */
 };
 
 /* The sums of a row are taken over fixed blocks of DIAG_BLOCK particles,

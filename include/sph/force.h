@@ -22,4 +22,10 @@ enum force_store { FORCE_STORE_RATES = 0, FORCE_STORE_ALL = 1 };
 void force_compute(const struct params *par, struct particles *p,
                    enum force_store store);
 
+/* The rate at which the gas gives energy to the boundary particles at the
+ * last force_compute: the sum over them of m (v a + du/dt) with the rates
+ * the pair loop found for them before step 14 set them to 0. The energy
+ * they have given the gas, ebound in ev.txt, is minus its time integral. */
+double force_boundary_power(const struct particles *p);
+
 #endif

@@ -17,6 +17,7 @@ struct snapshot {
   long step;
   const struct exact_fields *exact; /* NULL when the problem has none */
   struct l1_errors l1;              /* with exact: against it (l1.h) */
+  double ebound, boundary_power;    /* the boundary's energy ledger (run.c) */
 };
 
 /* Writes OUTDIR/<stem>_NNNNN.h5 and/or .dat as par->output says.
@@ -30,6 +31,10 @@ int io_write_ascii(const char *path, const struct snapshot *s);
  * the defaults), then its particles, time and step. p must be allocated.
  * Return 0, or -1 with a message. */
 int io_read_params(const char *path, struct params *par);
+/* The boundary's energy ledger of a snapshot (attributes ebound and
+ * boundary_power; 0 and 0 in a snapshot from before they existed). */
+int io_read_ledger(const char *path, double *ebound, double *power);
+
 int io_read_particles(const char *path, struct particles *p, double *time,
                       long *step);
 

@@ -19,6 +19,15 @@ enum avswitch_kind {
   AVSWITCH_CD10 = 2
 };
 enum avform_kind { AVFORM_SPEC = 0, AVFORM_VSIG = 1 };
+/* A Riemann problem's ends: boundary particles held at v = 0 (step 14),
+ * boundary particles that keep their side's initial state and move with
+ * its velocity (an infinite tube), or reflecting walls at xmin and xmax
+ * (mirror ghosts, no boundary particles). */
+enum boundary_kind {
+  BOUNDARY_FIXED = 0,
+  BOUNDARY_MOVING = 1,
+  BOUNDARY_WALL = 2
+};
 enum output_kind {
   OUTPUT_HDF5 = 0,
   OUTPUT_ASCII = 1,
@@ -48,6 +57,7 @@ struct params {
   double alphau; /* artificial conductivity */
   int avswitch;  /* enum avswitch_kind */
   double alphamin, avdecay;
+  int boundary; /* enum boundary_kind */
   int nbound;
   double tmax, dtout, ccour;
   char outdir[PARAMS_STRLEN];

@@ -1,6 +1,7 @@
 /* Particles as a struct of arrays, sized for nmax real particles plus
  * ghosts (spec step 1). Real particles are [0, n), kept sorted in x;
- * periodic ghosts are [n, n + nghost), also sorted in x (step 5). */
+ * ghosts (periodic, step 5, or mirror images in walls) are [n, n + nghost),
+ * also sorted in x. */
 #ifndef SPH_PARTICLES_H
 #define SPH_PARTICLES_H
 
@@ -13,7 +14,9 @@ enum particle_type { PARTICLE_GAS = 0, PARTICLE_BOUNDARY = 1 };
 
 struct particles {
   int n;        /* real particles: an output of the setup (step 2) */
-  int nghost;   /* periodic ghosts stored after the real particles */
+  int nghost;   /* ghosts stored after the real particles */
+  int ghost_mirror; /* 0: periodic ghosts (copies shifted by the box);
+                     * 1: mirror images in walls at the domain's edges */
   int capacity; /* nmax: room for real particles plus ghosts */
   int kernel;     /* enum kernel_kind, set from the parameters by derivs */
   double support; /* the kernel's support in units of h */
@@ -66,6 +69,10 @@ struct particles {
   /* Per block: the timestep's rates of its gas particles (timestep.h),
    * recorded by the pair loop as it makes vsig and a (stored or not). */
   struct timestep_rates *timestep_rates;
+  /* Per block: sum over its boundary particles of m (v a + du/dt) with the
+   * a and du/dt the pair loop found for them before setting them to 0: the
+   * rate at which the gas loses energy to them (force.c). */
+  double *boundary_power;
   /* Per block of DIAG_BLOCK real particles (diag.h): the ev.txt sums the
    * corrector takes (integrate.c), added in block order. */
   struct diag_sums *block_sums;
