@@ -213,21 +213,17 @@ $(eval $(call RUN,sod_best_res8,runs/sod.in,$(BEST) dxleft=0.000125 nmax=20000))
 $(eval $(call RUN,isoshock_best,runs/isoshock.in,$(BEST)))
 $(eval $(call RUN,wave_visc_modern,runs/wave_visc.in,$(MODERN)))
 $(eval $(call RUN,wave_visc_best,runs/wave_visc.in,$(BEST)))
-# Toro's tests 1-5 (Toro 2009, table 4.1; gamma = 1.4, diaphragm at x = 0)
-# on domains wide enough that the boundary particles (held at v = 0) do
-# not reach |x| < 0.5, Toro's [0, 1], by tmax: L1 is taken there.
-TORO1 = rhol=1 vl=0 pl=1 rhor=0.125 vr=0 pr=0.1 tmax=0.25 xmin=-1 xmax=1
-TORO2 = rhol=1 vl=-2 pl=0.4 rhor=1 vr=2 pr=0.4 tmax=0.15 xmin=-1.5 xmax=1.5
-TORO3 = rhol=1 vl=0 pl=1000 rhor=1 vr=0 pr=0.01 tmax=0.012 xmin=-1 xmax=1
-TORO4 = rhol=1 vl=0 pl=0.01 rhor=1 vr=0 pr=100 tmax=0.035 xmin=-1 xmax=1
-TORO5 = rhol=5.99924 vl=19.5975 pl=460.894 rhor=5.99242 vr=-6.19633 pr=46.0950 tmax=0.035 xmin=-1.5 xmax=1.5
+# Toro's tests 1-5 (Toro 2009, table 4.1): runs/toro1.in ... toro5.in, each
+# on a tube past Toro's [0, 1] with boundary particles that move with their
+# gas, the L1 errors taken over [0, 1].
 TORO = 1 2 3 4 5
 # the scan's best Sod row with beta = 2, beside the chosen beta = 4
 RUNNER_UP = $(VSIG) alpha=1 avswitch=cd10 beta=2 alphamin=0.4
 TORO_RUNS = $(foreach t,$(TORO),toro$(t)_modern toro$(t)_best toro$(t)_beta2)
-$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_modern,runs/sod.in,$(TORO$(t)) dtout=1 nmax=100000 $(MODERN))))
-$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_best,runs/sod.in,$(TORO$(t)) dtout=1 nmax=100000 $(BEST))))
-$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_beta2,runs/sod.in,$(TORO$(t)) dtout=1 nmax=100000 $(RUNNER_UP))))
+$(foreach t,$(TORO),$(eval $(call RUN,toro$(t),runs/toro$(t).in,)))
+$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_modern,runs/toro$(t).in,$(MODERN))))
+$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_best,runs/toro$(t).in,$(BEST))))
+$(foreach t,$(TORO),$(eval $(call RUN,toro$(t)_beta2,runs/toro$(t).in,$(RUNNER_UP))))
 # each kernel at its default hfac: lattice density (h fixed, and solved with
 # gradh) and the gradh wave period at N = 100
 KERNELS = cubic quintic wendlandc2 wendlandc4
@@ -278,12 +274,12 @@ $(WAVE_FIGS): $(WAVE_RUNS:%=runs/%/period.json) scripts/plot_wave.py $(SNAP_PY)
 
 WAVE_CONV = runs/wave_convergence/convergence.json
 $(WAVE_CONV): $(foreach n,$(WAVE_N),runs/wave_fixed_n$(n)/period.json runs/wave_varh_n$(n)/period.json) \
-              scripts/wave_studies.py scripts/wave_theory.py
+              scripts/wave_studies.py $(SNAP_PY)
 	$(PY) scripts/wave_studies.py convergence --out runs/wave_convergence \
 	  --fixed $(WAVE_N:%=runs/wave_fixed_n%) --varh $(WAVE_N:%=runs/wave_varh_n%) > /dev/null
 
 WAVE_VISC = runs/wave_viscosity/viscosity.json
-$(WAVE_VISC): $(VISC_N:%=runs/wave_visc_n%/period.json) scripts/wave_studies.py scripts/wave_theory.py
+$(WAVE_VISC): $(VISC_N:%=runs/wave_visc_n%/period.json) scripts/wave_studies.py $(SNAP_PY)
 	$(PY) scripts/wave_studies.py viscosity --out runs/wave_viscosity \
 	  --runs $(VISC_N:%=runs/wave_visc_n%) > /dev/null
 
@@ -296,6 +292,11 @@ $(FIG)/sod_viscosity.pdf: runs/sod_a0_b0/run.json runs/sod_a0_b2/run.json runs/s
                           scripts/plot_viscosity.py $(SHOCK_PY)
 	$(PY) scripts/plot_viscosity.py --runs runs/sod_a0_b0 runs/sod_a0_b2 runs/sod \
 	  --labels 'α=0, β=0' 'α=0, β=2' 'α=1, β=2' --figdir $(FIG) > /dev/null
+
+# make toro: the spec's scheme and runs/best.in's on each test, with plots
+TORO_FIGS = $(foreach t,$(TORO),$(FIG)/toro$(t)_profiles.pdf $(FIG)/toro$(t)_best_profiles.pdf)
+$(TORO_FIGS): $(FIG)/%_profiles.pdf: runs/%/run.json $(SHOCK_PY) | $(DEPS_STAMP)
+	$(PY) scripts/plot_shock.py runs/$* --figdir $(FIG) > /dev/null
 
 # Spec step 16: the energy of the three Sod runs against time.
 $(FIG)/sod_energy.pdf: runs/sod_a0_b0/run.json runs/sod_a0_b2/run.json runs/sod/run.json \
@@ -330,7 +331,7 @@ $(MODERN_SUMMARY): $(WAVE_N:%=runs/wave_gradh_n%/period.json) runs/wave_gradh_be
                    $(SOD_RES:%=runs/sod_best_res%/run.json) runs/isoshock_best/run.json \
                    runs/wave_visc_modern/period.json runs/wave_visc_best/period.json \
                    $(TORO_RUNS:%=runs/%/run.json) runs/best.in \
-                   scripts/modern.py scripts/wave_theory.py
+                   scripts/modern.py $(SNAP_PY)
 	$(PY) scripts/modern.py --out runs/modern | tee runs/logs/modern.log
 	$(PY) scripts/plot_shock.py runs/sod_modern_res1 --figdir runs/modern > /dev/null
 	$(PY) scripts/plot_shock.py runs/isoshock_modern --figdir runs/modern > /dev/null
@@ -338,7 +339,8 @@ $(MODERN_SUMMARY): $(WAVE_N:%=runs/wave_gradh_n%/period.json) runs/wave_gradh_be
 .PHONY: modern
 modern: $(MODERN_SUMMARY)
 
-.PHONY: sod isoshock sod-convergence hfac-study
+.PHONY: sod isoshock sod-convergence hfac-study toro
+toro: $(TORO_FIGS)
 hfac-study: $(HFAC_STUDY)
 sod: $(FIG)/sod_profiles.pdf $(FIG)/sod_a0_b0_profiles.pdf $(FIG)/sod_a0_b2_profiles.pdf \
      $(FIG)/sod_viscosity.pdf $(FIG)/sod_energy.pdf runs/sod/regions.json

@@ -47,7 +47,7 @@ PEERS_SOD = [
 # The options every vsig row of the scan shares, and the Toro tests' window.
 SCAN_KEYS = ("avform", "gradh", "hfac", "alpha", "beta", "avswitch", "alphamin", "alphau")
 TORO = [1, 2, 3, 4, 5]
-TORO_WINDOW = 0.5  # |x| < 0.5: Toro's [0, 1] with the diaphragm at x = 0
+TORO_WINDOW = (0.0, 1.0)  # Toro's domain, the L1 window of runs/toroN.in
 
 
 def period(name: str) -> dict:
@@ -166,11 +166,12 @@ def below_peers(l1: dict) -> bool:
 
 
 def windowed_l1(name: str) -> dict:
-    """Mean |SPH - exact| over the gas particles with |x| < TORO_WINDOW."""
+    """The stored L1 errors of a Toro run's final snapshot: the mean over the
+    gas particles in its L1 window, Toro's [0, 1] (runs/toroN.in)."""
     snap = load_snapshot(list_snapshots(RUNS / name)[-1])
-    inside = (snap["type"] == 0) & (np.abs(snap["x"]) < TORO_WINDOW)
-    return {q: float(np.mean(np.abs(snap[q][inside] - snap[f"exact_{q}"][inside])))
-            for q in ("rho", "v", "P")}
+    if (snap.attrs.get("L1_xmin"), snap.attrs.get("L1_xmax")) != TORO_WINDOW:
+        raise ValueError(f"{snap.path}: L1 window is not Toro's {TORO_WINDOW}")
+    return dict(snap.L1)
 
 
 def vsig_section() -> dict:
@@ -284,7 +285,7 @@ def main(argv: list[str] | None = None) -> int:
           f"P {v['sod']['P']:.3e}; below every peer: {v['below_peers']}; L1(v) order 1x-8x "
           f"{v['convergence']['order_v_1x_to_8x']:.3f}; energy drift {v['energy_drift']:.2e}")
     for row in v["toro"]:
-        print(f"Toro {row['test']}: best / modern L1 in |x| < {TORO_WINDOW}: " + ", ".join(
+        print(f"Toro {row['test']}: best / modern L1 in {list(TORO_WINDOW)}: " + ", ".join(
             f"{q} {r:.3f}" for q, r in row["best_over_modern"].items()) + "; beta = 2: " +
             ", ".join(f"{q} {r:.3f}" for q, r in row["beta2_over_modern"].items()))
     print(f"wrote {args.out / 'summary.json'}")

@@ -97,11 +97,14 @@ def exact_line(snap: Snapshot, grid: dict[str, np.ndarray], name: str) -> np.nda
 
 def l1_error(snap: Snapshot, name: str) -> float:
     """L1 of `name`: the stored attribute L1_<name> when the core wrote one,
-    else mean |SPH - exact_*| over the gas particles (the core's definition)."""
+    else mean |SPH - exact_*| over the gas particles in the L1 window (the
+    core's definition)."""
     key = f"L1_{name}"
     if key in snap.attrs:
         return float(snap.attrs[key])
     gas = gas_mask(snap)
+    if "L1_xmin" in snap.attrs:
+        gas &= (snap["x"] >= snap.attrs["L1_xmin"]) & (snap["x"] <= snap.attrs["L1_xmax"])
     return float(np.mean(np.abs(sph_values(snap, name)[gas] - exact_at_particles(snap, name)[gas])))
 
 
@@ -113,6 +116,24 @@ def l1_text(snap: Snapshot, name: str) -> str:
 
 # ------------------------------------------------------------------ figure --
 
+BOUNDARY_KINDS = {"fixed": "held at v = 0", "moving": "moving with their gas"}
+
+
+def boundary_label(snap: Snapshot, count: int) -> str:
+    """The legend of the boundary particles: how they move, how many."""
+    kind = str(snap.params.get("boundary", "fixed"))
+    return f"boundary particles, {BOUNDARY_KINDS.get(kind, kind)} ({count})"
+
+
+def l1_window(snap: Snapshot) -> tuple[float, float] | None:
+    """The L1 window (attributes L1_xmin, L1_xmax) when it is narrower than
+    the domain, else None."""
+    if "L1_xmin" not in snap.attrs:
+        return None
+    lo, hi = float(snap.attrs["L1_xmin"]), float(snap.attrs["L1_xmax"])
+    domain = float(snap.params["xmin"]), float(snap.params["xmax"])
+    return (lo, hi) if (lo, hi) != domain else None
+
 def plot_profiles(snap: Snapshot, grid: dict[str, np.ndarray], label: str) -> plt.Figure:
     """2x2 profiles of the snapshot with the exact solution."""
     fig, axes = plt.subplots(2, 2, figsize=(10.0, 7.2), sharex=True)
@@ -123,18 +144,26 @@ def plot_profiles(snap: Snapshot, grid: dict[str, np.ndarray], label: str) -> pl
         ax.plot(grid["x"], exact_line(snap, grid, name), **EXACT_STYLE,
                 label="exact (sph1d exact)", zorder=3)
         ax.plot(x[gas], y[gas], **GAS_STYLE, label=f"SPH gas ({int(gas.sum())})", zorder=2)
-        ax.plot(x[~gas], y[~gas], **BOUNDARY_STYLE,
-                label=f"boundary, v fixed ({int((~gas).sum())})", zorder=1)
+        if (~gas).any():
+            ax.plot(x[~gas], y[~gas], **BOUNDARY_STYLE,
+                    label=boundary_label(snap, int((~gas).sum())), zorder=1)
+        window = l1_window(snap)
+        if window:
+            for k, edge in enumerate(window):
+                ax.axvline(edge, color="0.5", linestyle=":", linewidth=1.0, zorder=0,
+                           label="L1 window" if k == 0 else None)
         ax.set_title(f"{NAMES[name]}: {l1_text(snap, name)}", fontsize="medium")
         ax.set_ylabel(axis_label(snap, name))
         ax.grid(alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel(axis_label(snap, "x"))
-    axes.flat[0].legend(loc="best", fontsize="small")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize="small",
+               frameon=False)
     fig.suptitle(f"{label}: t = {snap.time:.6g} [code time] ({snap.path.name}), "
                  f"{eos_text(snap)}, $\\alpha$ = {float(snap.attr('alpha')):g}, "
                  f"$\\beta$ = {float(snap.attr('beta')):g}")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.04, 1.0, 1.0))
     return fig
 
 
