@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import datetime as _dt
 import importlib
-import json
 import os
 import platform
 import re
@@ -27,7 +26,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from emit import RUNS, ROOT, Emit, esc, rel, tt  # noqa: E402
+from emit import ROOT, Emit, esc, tt  # noqa: E402
 
 # The report's parts, in the order of report.tex.
 PART_MODULES = ("part_setup", "part_wave", "part_shocks", "part_beyond", "part_modern")
@@ -37,10 +36,9 @@ def git_describe() -> str:
     try:
         r = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT,
                            capture_output=True, text=True, timeout=20)
-        return r.stdout.strip() if r.returncode == 0 and r.stdout.strip() \
-            else "unknown (git describe failed)"
     except (OSError, subprocess.SubprocessError):
         return "unknown (no git)"
+    return r.stdout.strip() if r.returncode == 0 and r.stdout.strip() else "unknown (git describe failed)"
 
 
 def cpu_model() -> str:
@@ -55,21 +53,18 @@ def cpu_model() -> str:
 
 def title_table(e: Emit, started: float | None) -> None:
     """The first page's table: the build, the machine, the runs' times."""
-    versions, threads, wall, nruns, longest = set(), set(), 0.0, 0, None
-    for f in sorted(RUNS.glob("*/run.json")):
+    versions, threads, walls = set(), set(), {}
+    for name in e.inp.run_names():
         try:
-            j = json.loads(f.read_text())
+            j = e.inp.run_json(name)
         except (OSError, ValueError):
-            e.errors.append(f"{rel(f)}: unreadable")
+            e.errors.append(f"runs/{name}/run.json: unreadable")
             continue
-        nruns += 1
         versions.add(str(j.get("version", "?")))
         if "threads" in j:
             threads.add(int(j["threads"]))
-        w = float(j.get("wall_seconds", 0.0))
-        wall += w
-        if longest is None or w > longest[1]:
-            longest = (f.parent.name, w)
+        walls[name] = float(j.get("wall_seconds", 0.0))
+    longest = max(walls, key=walls.get, default=None)
     try:
         snap_version = e.inp.snap("wave", 0).attrs.get("version")
     except Exception:  # noqa: BLE001 - shown as missing
@@ -91,8 +86,8 @@ def title_table(e: Emit, started: float | None) -> None:
         ("pipeline wall time, from the start of \\texttt{make report} to "
          "the driver (the two pdflatex passes come after)",
          f"{pipeline:.1f} s" if pipeline is not None else r"\textbf{not given (no \texttt{-{}-started})}"),
-        (f"summed wall time of the {nruns} simulation runs (run.json)",
-         f"{wall:.1f} s" + (f"; longest: {tt(longest[0])}, {longest[1]:.1f} s" if longest else "")),
+        (f"summed wall time of the {len(walls)} simulation runs (run.json)", f"{sum(walls.values()):.1f} s"
+         + (f"; longest: {tt(longest)}, {walls[longest]:.1f} s" if longest else "")),
     ]
     if len(versions) > 1 or (snap_version and versions and snap_version not in versions):
         rows.append((r"\textbf{Note}", "the runs were not all made by the same build"))

@@ -15,19 +15,24 @@ first page lists the inputs that were missing.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import re
-import traceback
 import sys
+import traceback
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from sph1d import snapshots
+
 ROOT = Path(__file__).resolve().parents[2]
 RUNS = ROOT / "runs"
 VERBATIM_WIDTH = 118  # characters per line of \scriptsize verbatim text
+L1 = snapshots.L1_FIELDS  # rho, v, P: the quantities of the L1 errors, and their headers
+L1_HEAD = [r"L1$(\rho)$", "L1$(v)$", "L1$(P)$"]
 
 _TEX_SPECIAL = {
     "\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&",
@@ -36,24 +41,15 @@ _TEX_SPECIAL = {
 }
 _ASCII = {"α": "alpha", "β": "beta", "γ": "gamma", "ρ": "rho", "±": "+-",
           "—": "--", "–": "-", "−": "-", "×": "x", "µ": "u", "…": "...",
-          "’": "'", "‘": "'", "“": '"', "”": '"'}
+          "’": "'", "‘": "'", "“": '"', "”": '"', "\t": "    "}
 
 
 # ---- formatting: each returns LaTeX ----
 
 def to_ascii(text: str) -> str:
     """Plain ASCII for pdflatex: known symbols spelled out, others '?'."""
-    out = []
-    for ch in text:
-        if ch in _ASCII:
-            out.append(_ASCII[ch])
-        elif ch == "\t":
-            out.append("    ")
-        elif ord(ch) < 128 and (ch.isprintable() or ch == "\n"):
-            out.append(ch)
-        else:
-            out.append("?")
-    return "".join(out)
+    return "".join(_ASCII.get(ch, ch if ch.isascii() and (ch.isprintable() or ch == "\n") else "?")
+                   for ch in text)
 
 
 def esc(text: Any) -> str:
@@ -93,6 +89,11 @@ def fix(x: Any, decimals: int) -> str:
     return f"{float(x):.{decimals}f}" if finite(x) else r"\text{n/a}"
 
 
+def plain(x: Any) -> str:
+    """A parameter as printf's %g writes it."""
+    return f"{x:g}"
+
+
 def m(s: str) -> str:
     """Inline math."""
     return f"${s}$"
@@ -100,9 +101,7 @@ def m(s: str) -> str:
 
 def pct(x: Any, decimals: int = 3) -> str:
     """A fraction as per cent, with its own $...$."""
-    if not finite(x):
-        return r"n/a"
-    return f"${100.0 * float(x):.{decimals}f}\\,\\%$"
+    return f"${100.0 * float(x):.{decimals}f}\\,\\%$" if finite(x) else "n/a"
 
 
 def pm(x: Any, s: Any, decimals: int = 7, sig: int = 2) -> str:
@@ -152,58 +151,46 @@ class Missing(Exception):
         self.path = path
 
 
-def rel(path: Path | str) -> str:
-    p = Path(path)
-    try:
-        return str(p.resolve().relative_to(ROOT))
-    except ValueError:
-        return str(p)
-
-
 class Inputs:
-    """Cached readers of the run outputs; a missing file raises Missing."""
-
-    def __init__(self) -> None:
-        from sph1d import snapshots  # the project's readers
-        self._snapshots = snapshots
-        self._cache: dict[tuple[str, str], Any] = {}
-
-    def _cached(self, kind: str, key: str, load: Callable[[], Any]) -> Any:
-        if (kind, key) not in self._cache:
-            self._cache[(kind, key)] = load()
-        return self._cache[(kind, key)]
+    """Readers of the run outputs, each file read once; a missing file raises Missing."""
 
     def path(self, relpath: str) -> Path:
-        p = ROOT / relpath
-        if not p.exists():
+        if not (ROOT / relpath).exists():
             raise Missing(relpath)
-        return p
+        return ROOT / relpath
 
+    @functools.lru_cache(maxsize=None)
     def json(self, relpath: str) -> Any:
-        return self._cached("json", relpath, lambda: json.loads(self.path(relpath).read_text()))
+        return json.loads(self.path(relpath).read_text())
 
     def text_lines(self, relpath: str) -> list[str]:
         return self.path(relpath).read_text(errors="replace").splitlines()
 
     def snapshots(self, run: str) -> list[Path]:
         try:
-            return self._snapshots.list_snapshots(RUNS / run)
+            return snapshots.list_snapshots(RUNS / run)
         except FileNotFoundError:
             raise Missing(f"runs/{run}/snap_*.h5") from None
 
-    def snap(self, run: str, which: int | str = 0) -> Any:
-        """Snapshot `which` of a run: an index into the sorted list (0 =
-        first, -1 = last) or a file name."""
-        path = self.path(f"runs/{run}/{which}") if isinstance(which, str) \
-            else self.snapshots(run)[which]
-        return self._cached("snap", str(path), lambda: self._snapshots.load_snapshot(path))
+    def snap(self, run: str, index: int = 0) -> snapshots.Snapshot:
+        """Snapshot `index` of a run's sorted list (0 = first, -1 = last)."""
+        return self._load(self.snapshots(run)[index])
 
+    @functools.lru_cache(maxsize=None)
+    def _load(self, path: Path) -> snapshots.Snapshot:
+        return snapshots.load_snapshot(path)
+
+    @functools.lru_cache(maxsize=None)
     def ev(self, run: str) -> dict[str, np.ndarray]:
         self.path(f"runs/{run}/ev.txt")
-        return self._cached("ev", run, lambda: self._snapshots.load_ev(RUNS / run))
+        return snapshots.load_ev(RUNS / run)
 
     def run_json(self, run: str) -> dict[str, Any]:
         return self.json(f"runs/{run}/run.json")
+
+    def run_names(self) -> list[str]:
+        """The runs that wrote a run.json, sorted."""
+        return sorted(f.parent.name for f in RUNS.glob("*/run.json"))
 
 
 # ---- the outputs ----
@@ -228,6 +215,11 @@ class Emit:
             raise ValueError(f"value key {key!r}: letters, digits, '.', ':' and '-' only")
         self.values[key] = str(value)
 
+    def put(self, prefix: str, **values: Any) -> None:
+        """\\val{prefix.name} for each keyword; a bool is written yes/no."""
+        for name, v in values.items():
+            self.val(f"{prefix}.{name}", ("yes" if v else "no") if isinstance(v, (bool, np.bool_)) else v)
+
     def table(self, name: str, header: list[str] | None, rows: list[list[str]],
               align: str | None = None) -> None:
         """\\gentable{name} in the LaTeX."""
@@ -248,15 +240,13 @@ class Emit:
             if exc.path not in self.missing:
                 self.missing.append(exc.path)
         except Exception as exc:  # noqa: BLE001 - any failure is shown
-            name = getattr(part, "__qualname__", "part")
-            self.errors.append(f"{name}: {type(exc).__name__}: {exc}")
+            self.errors.append(f"{getattr(part, '__qualname__', 'part')}: {type(exc).__name__}: {exc}")
             traceback.print_exc(file=sys.stderr)
 
     def write(self) -> None:
         for sub in ("tables", "listings"):
-            d = self.out / sub
-            d.mkdir(parents=True, exist_ok=True)
-            for old in d.iterdir():
+            (self.out / sub).mkdir(parents=True, exist_ok=True)
+            for old in (self.out / sub).iterdir():
                 old.unlink()
         for name, tex in self.tables.items():
             (self.out / "tables" / f"{name}.tex").write_text(tex)

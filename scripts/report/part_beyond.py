@@ -7,15 +7,8 @@ import math
 
 import numpy as np
 
-from emit import RUNS, Emit, Missing, fix, m, pct, pm, sci, tt
-
-L1 = ("rho", "v", "P")
-
-
-def put(e: Emit, prefix: str, **values: str | bool) -> None:
-    """\\val{prefix.name} for each keyword; True/False are written as yes/no."""
-    for k, v in values.items():
-        e.val(f"{prefix}.{k}", ("yes" if v else "no") if isinstance(v, bool) else v)
+from emit import L1, Emit, Missing, fix, m, pct, plain, pm, sci, tt
+from sph1d import shocks
 
 
 def order(orders: list[float], i: int) -> str:
@@ -35,12 +28,12 @@ def wave_convergence(e: Emit) -> None:
              for i, n in enumerate(f["n"])])
     diffs = [abs(a - b) for a, b in zip(fe, th)]
     hfac = float(e.inp.snap("wave", 0).attrs["hfac"])
-    put(e, "wconv", ns=", ".join(map(str, f["n"])), nprev=str(f["n"][-2]), nlast=str(f["n"][-1]),
-        fixedorder=fix(f["order"], 3), fixedprev=pct(fe[-2], 3), fixedlast=pct(fe[-1], 3),
-        varhorder=fix(v["order"], 3), varhprev=pct(ve[-2], 3), varhlast=pct(ve[-1], 3),
-        level=abs(fe[-1] / fe[-2]) > 0.8 and abs(ve[-1] / ve[-2]) > 0.8, theorylast=pct(th[-1], 3),
-        maxdiff=pct(max(diffs), 4), maxdiffn=str(f["n"][diffs.index(max(diffs))]),
-        hfac=f"{hfac:g}", neighbours=fix(4 * hfac, 1))
+    e.put("wconv", ns=", ".join(map(str, f["n"])), nprev=str(f["n"][-2]), nlast=str(f["n"][-1]),
+          fixedorder=fix(f["order"], 3), fixedprev=pct(fe[-2], 3), fixedlast=pct(fe[-1], 3),
+          varhorder=fix(v["order"], 3), varhprev=pct(ve[-2], 3), varhlast=pct(ve[-1], 3),
+          level=abs(fe[-1] / fe[-2]) > 0.8 and abs(ve[-1] / ve[-2]) > 0.8, theorylast=pct(th[-1], 3),
+          maxdiff=pct(max(diffs), 4), maxdiffn=str(f["n"][diffs.index(max(diffs))]),
+          hfac=plain(hfac), neighbours=fix(4 * hfac, 1))
 
 
 def viscosity(e: Emit) -> None:
@@ -59,10 +52,10 @@ def viscosity(e: Emit) -> None:
         if not p.get("agree_3sigma", True):
             flagged.append(f"$N = {r['n']}$ ($T_{{\\rm fit}} = {fix(p['period'], 7)}$, $T_{{\\rm min}} "
                            f"= {fix(p['period_minima'], 7)}$, ${fix(p['nsigma'], 1)}\\sigma$)")
-    put(e, "wvisc", count=str(len(runs)), latticemax=pct(max(dl), 1), continuummax=pct(max(dc), 1),
-        slope=fix(np.polyfit(np.log(n), np.log(gamma), 1)[0] if len(runs) > 1 else None, 3),
-        toward=all(np.diff(dl) < 0), away=all(np.diff(dc) > 0),
-        flagged=bool(flagged), flaggedlist="; ".join(flagged))
+    e.put("wvisc", count=str(len(runs)), latticemax=pct(max(dl), 1), continuummax=pct(max(dc), 1),
+          slope=fix(np.polyfit(np.log(n), np.log(gamma), 1)[0] if len(runs) > 1 else None, 3),
+          toward=all(np.diff(dl) < 0), away=all(np.diff(dc) > 0),
+          flagged=bool(flagged), flaggedlist="; ".join(flagged))
 
 
 def sod_convergence(e: Emit) -> None:
@@ -74,39 +67,30 @@ def sod_convergence(e: Emit) -> None:
     rows.append([r"\textit{fit}", ""] + [x for q in L1 for x in ("", m(fix(c[f"order_{q}"], 3)))])
     e.table("sconv", [r"$\Delta x_L$", "$n$", r"L1$(\rho)$", "order", "L1$(v)$", "order",
                       "L1$(P)$", "order"], rows)
-    factors, po = [f"{c['dxleft'][0] / dx:g}" for dx in c["dxleft"]], c["pairwise_order_rho"]
-    put(e, "sconv", factors=", ".join(factors[:-1]) + " and " + factors[-1], time=sci(c["time"], 3),
-        orderrho=fix(c["order_rho"], 2), orderv=fix(c["order_v"], 2), orderP=fix(c["order_P"], 2),
-        pofirst=fix(po[0], 2), polast=fix(po[-1], 2), level=po[-1] < 0.5 * po[0])
+    factors, po = [plain(c["dxleft"][0] / dx) for dx in c["dxleft"]], c["pairwise_order_rho"]
+    e.put("sconv", factors=", ".join(factors[:-1]) + " and " + factors[-1], time=sci(c["time"], 3),
+          orderrho=fix(c["order_rho"], 2), orderv=fix(c["order_v"], 2), orderP=fix(c["order_P"], 2),
+          pofirst=fix(po[0], 2), polast=fix(po[-1], 2), level=po[-1] < 0.5 * po[0])
 
 
 def sod_floor(e: Emit) -> None:
     """Two errors of the Sod runs that do not fall with the spacing, from their snapshots."""
     c, regions = e.inp.json("runs/sod_convergence/convergence.json"), e.inp.json("runs/sod/regions.json")
-    reg = {g["name"]: g for g in regions["regions"]}
-    stars = [reg["star, left of contact"], reg["star, right of contact"]]
-    rows, deltas, parts, l1s, offs = [], [], [], [], []
-    for run in (r.split("/")[-1] for r in c["runs"]):
-        s0, s1 = e.inp.snap(run, 0), e.inp.snap(run, -1)
-        x0, x1, g1 = s0["x"], s1["x"], s1["type"] == 0
-        far = (s0["type"] == 0) & (x0 < -0.1) & (x0 > float(s0.params["xmin"]) + 0.1)
-        deltas.append(float(np.median(s0["rho"][far])) / float(s0.params["rhol"]) - 1)
-        left = g1 & (x1 < reg["left state"]["x_hi"])
-        drho = s1["rho"][left] - s1["exact_rho"][left]
-        parts.append(float(np.sum(np.abs(drho))) / int(g1.sum()))
-        dv = (s1["v"] - s1["exact_v"]) / regions["v_star"]
-        offs.append([float(np.mean(dv[g1 & (x1 > st["x_lo"]) & (x1 < st["x_hi"])])) for st in stars])
-        l1s.append(float(s1.attrs["L1_rho"]))
-        rows.append([m(sci(float(s0.params["dxleft"]), 4)), m(sci(deltas[-1], 4)),
-                     m(sci(float(np.median(drho / s1["exact_rho"][left])), 4)), m(sci(parts[-1], 3))]
-                    + [pct(o, 2) for o in offs[-1]] + [m(sci(l1s[-1], 3))])
+    runs = [r.split("/")[-1] for r in c["runs"]]
+    f = [shocks.floor_errors(e.inp.snap(run, 0), e.inp.snap(run, -1), regions) for run in runs]
     e.table("floor", [r"$\Delta x_L$", r"$\delta$ at $t=0$", r"left: median $\delta\rho/\rho$",
                       r"left: L1$(\rho)$ part", r"star L: $\langle\delta v\rangle/v_*$",
-                      r"star R: $\langle\delta v\rangle/v_*$", r"L1$(\rho)$"], rows, align="r" * 7)
-    put(e, "floor", spread=sci((max(deltas) - min(deltas)) / abs(np.mean(deltas)), 1),
-        partfirst=sci(parts[0], 3), partlast=sci(parts[-1], 3), partfrac=pct(parts[-1] / l1s[-1], 0),
-        starLfirst=pct(offs[0][0], 2), starLlast=pct(offs[-1][0], 2), starRfirst=pct(offs[0][1], 2),
-        starRlast=pct(offs[-1][1], 2), factor=f"{c['dxleft'][0] / c['dxleft'][-1]:g}")
+                      r"star R: $\langle\delta v\rangle/v_*$", r"L1$(\rho)$"],
+            [[m(sci(r["dxleft"], 4)), m(sci(r["lattice_bias"], 4)), m(sci(r["left_median_rel_rho"], 4)),
+              m(sci(r["left_L1_rho"], 3)), pct(r["star_left_rel_v"], 2), pct(r["star_right_rel_v"], 2),
+              m(sci(r["L1_rho"], 3))] for r in f], align="r" * 7)
+    deltas = [r["lattice_bias"] for r in f]
+    e.put("floor", spread=sci((max(deltas) - min(deltas)) / abs(np.mean(deltas)), 1),
+          partfirst=sci(f[0]["left_L1_rho"], 3), partlast=sci(f[-1]["left_L1_rho"], 3),
+          partfrac=pct(f[-1]["left_L1_rho"] / f[-1]["L1_rho"], 0),
+          starLfirst=pct(f[0]["star_left_rel_v"], 2), starLlast=pct(f[-1]["star_left_rel_v"], 2),
+          starRfirst=pct(f[0]["star_right_rel_v"], 2), starRlast=pct(f[-1]["star_right_rel_v"], 2),
+          factor=plain(c["dxleft"][0] / c["dxleft"][-1]))
 
 
 def hfac_study(e: Emit) -> None:
@@ -115,14 +99,13 @@ def hfac_study(e: Emit) -> None:
     e.table("hfac", ["$h_{\\rm fac}$", "wave period error", "Sod fan bias", "star bias", "Sod L1$(v)$"],
             [[m(fix(r["hfac"], 2)), pct(r["wave_period_rel_error"], 3), pct(r["sod_fan_rel_v_bias"], 3),
               pct(r["sod_star_left_rel_v_bias"], 3), m(sci(r["sod_L1_v"], 3))] for r in rows])
-    put(e, "hfac", samesign=all((r["wave_period_rel_error"] < 0) == (r["sod_fan_rel_v_bias"] > 0)
-                                for r in rows))
+    e.put("hfac", samesign=all((r["wave_period_rel_error"] < 0) == (r["sod_fan_rel_v_bias"] > 0) for r in rows))
 
 
 def inventory(e: Emit) -> None:
     """Every run of the pipeline, from its run.json, in tables of at most 60 rows (a page)."""
     rows = []
-    for name in sorted(f.parent.name for f in RUNS.glob("*/run.json")):
+    for name in e.inp.run_names():
         try:
             j = e.inp.run_json(name)
         except ValueError:

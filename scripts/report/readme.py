@@ -41,12 +41,6 @@ def pct(x: float, decimals: int = 3) -> str:
     return f"{100 * x:+.{decimals}f} %".replace("-", "−")
 
 
-def energy_drift(outdir: Path) -> float:
-    """max |E − E0| / E0 over a run's ev.txt."""
-    etot = sph1d.load_ev(outdir)["etot"]
-    return float(np.max(np.abs(etot - etot[0])) / abs(etot[0]))
-
-
 def table(header: list[str], rows: list[list[str]]) -> list[str]:
     return ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)] + \
         ["| " + " | ".join(r) + " |" for r in rows]
@@ -72,7 +66,8 @@ def shock_block() -> list[str]:
                        ("isoshock_best", "isothermal, `runs/best.in` (modern)")):
         s = sph1d.final_snapshot(RUNS / run)
         steps = json.loads((RUNS / run / "run.json").read_text())["steps"]
-        drift = "–" if sph1d.snapshots.is_isothermal(s) else f"{energy_drift(RUNS / run):.1e}"
+        drift = ("–" if sph1d.snapshots.is_isothermal(s)
+                 else f"{sph1d.energy_change(sph1d.load_ev(RUNS / run)):.1e}")
         rows.append([label] + [f"{s.L1[q]:.3e}" for q in ("rho", "v", "P")] + [drift, str(steps)])
     return table(["run", "L1(ρ)", "L1(v)", "L1(P)", "max \\|ΔE\\|/E (adiabatic)", "steps"], rows)
 

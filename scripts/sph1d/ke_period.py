@@ -22,13 +22,14 @@ from typing import Any
 import numpy as np
 from scipy.optimize import OptimizeWarning, curve_fit
 
-from .snapshots import EV_NAME, ev_column, list_snapshots, load_ev, load_snapshot
+from .snapshots import EV_NAME, Snapshot, ev_column, list_snapshots, load_ev, load_snapshot
 
 __all__ = [
     "TIME_COLUMN", "KE_COLUMN", "JSON_NAME", "AGREE_NSIGMA", "PARAM_NAMES",
     "ke_model", "ke_jacobian", "ke_envelope", "seed_ke_frequency", "seed_parameters",
     "find_ke_minima", "minima_period", "fit_ke_period", "expected_period", "analyse",
     "json_safe", "write_json", "report", "to_json_record", "json_record", "period",
+    "mode_amplitude", "fit_amplitude",
 ]
 
 TIME_COLUMN = "t"
@@ -468,3 +469,22 @@ def period(outdir: str | Path, t_col: str = TIME_COLUMN,
     """
     list_snapshots(outdir)  # a clear error for a folder without snapshots
     return json_record(analyse(outdir, t_col, ke_col))
+
+
+# ---- the wave's velocity amplitude ----
+
+def mode_amplitude(snap: Snapshot) -> float:
+    """The amplitude of the wave's mode in a snapshot, over its initial value:
+    2 <v sin(k (x - xmin))> / (A cs), k = 2 pi / (xmax - xmin), with A the
+    /params amplitude and cs the root attribute. 1 at t = 0."""
+    xmin = float(snap.param("xmin"))
+    k = 2 * math.pi / (float(snap.param("xmax")) - xmin)
+    return float(2 * np.mean(snap["v"] * np.sin(k * (snap["x"] - xmin)))
+                 / (float(snap.param("amplitude")) * float(snap.attr("cs"))))
+
+
+def fit_amplitude(fit: dict[str, Any], t: float) -> float:
+    """The mode amplitude (over its initial value) that a KE fit predicts at
+    time t: cos(2 pi t / T + phi) exp(-Gamma t / 2), from the fit's period,
+    phase and decay_rate (a fit_ke_period or period() result, a period.json)."""
+    return math.cos(2 * math.pi * t / fit["period"] + fit["phase"]) * math.exp(-0.5 * fit["decay_rate"] * t)

@@ -35,6 +35,7 @@ __all__ = [
     "QUANTITIES", "REGION_NPOINTS", "BAND_H", "KERNEL_SUPPORT", "Wave", "Region",
     "find_waves", "state_values", "star_velocity", "band_halfwidth", "build_regions",
     "region_stats", "l1_check", "decompose", "l1_by_region", "format_table",
+    "initial_states", "boundary_motion", "plateau_rms", "floor_errors",
 ]
 
 QUANTITIES = ("rho", "v", "P")
@@ -307,3 +308,67 @@ def format_table(result: dict[str, Any]) -> str:
     total = "".join(f"{result['L1'][q]['stored']:>10.2e} (100%) " for q in QUANTITIES)
     lines.append(f"{'total = stored L1_*':<24}{'':>18}{result['n_gas']:>6}  {total}")
     return "\n".join(lines)
+
+
+# ------------------------------------------- set-up, boundaries, plateaus --
+
+def initial_states(snap: Snapshot, margin: float = 0.1) -> dict[str, float]:
+    """The SPH states either side of the diaphragm at x = 0: the medians of
+    rho and P over the gas particles more than `margin` from x = 0 and from
+    the walls (/params xmin, xmax), as ``{"rho_l", "P_l", "rho_r", "P_r"}``."""
+    x, gas = snap["x"], gas_mask(snap)
+    sides = {"l": gas & (x < -margin) & (x > float(snap.param("xmin")) + margin),
+             "r": gas & (x > margin) & (x < float(snap.param("xmax")) - margin)}
+    return {f"{q}_{side}": float(np.median(snap[q][sel])) for side, sel in sides.items()
+            for q in ("rho", "P")}
+
+
+def boundary_motion(first: Snapshot, last: Snapshot) -> dict[str, Any]:
+    """The boundary particles (type != 0) of a run, from two of its snapshots:
+    ``nbound`` (/params), ``count`` (in `first`), ``ends`` (how many of them
+    are among the nbound first and nbound last particles), ``vmax`` (their
+    max |v| in `last`) and ``moved`` (their largest displacement, by id)."""
+    b0, b1 = first["type"] != 0, last["type"] != 0
+    nb, n = int(first.param("nbound")), int(first.attr("n"))
+    x0 = dict(zip(first["id"][b0].tolist(), first["x"][b0].tolist()))
+    moved = max(abs(x - x0.get(i, np.nan)) for i, x in zip(last["id"][b1].tolist(), last["x"][b1].tolist()))
+    return {"nbound": nb, "count": int(b0.sum()), "ends": int(b0[:nb].sum() + b0[n - nb:].sum()),
+            "vmax": float(np.max(np.abs(last["v"][b1]))), "moved": float(moved)}
+
+
+def plateau_rms(snap: Snapshot, x_lo: float, x_hi: float) -> float:
+    """The scatter of the velocity on a plateau of the exact solution: the
+    rms of v - exact_v over the gas particles with x_lo < x < x_hi."""
+    x = snap["x"]
+    sel = gas_mask(snap) & (x > x_lo) & (x < x_hi)
+    return float(np.sqrt(np.mean((snap["v"][sel] - snap["exact_v"][sel]) ** 2)))
+
+
+def floor_errors(first: Snapshot, last: Snapshot, regions: dict[str, Any]) -> dict[str, float]:
+    """The errors of a Sod run that do not fall with the spacing, from its
+    first and last snapshots and a :func:`decompose` result (regions by name,
+    v_star), which may be that of another resolution of the same problem:
+
+    - ``lattice_bias``: the initial left state's SPH density over /params
+      rhol, minus 1 (:func:`initial_states`);
+    - ``left_median_rel_rho``: the median of (rho - exact_rho) / exact_rho
+      over the gas left of the "left state" region's right end, and
+      ``left_L1_rho`` the sum of |rho - exact_rho| there over the number of
+      gas particles (its part of an L1 error over every gas particle);
+    - ``star_left_rel_v``, ``star_right_rel_v``: the mean of
+      (v - exact_v) / v_star over the two star regions;
+    - ``dxleft`` (/params) and ``L1_rho`` (the last snapshot's attribute).
+    """
+    reg = {g["name"]: g for g in regions["regions"]}
+    x, gas = last["x"], gas_mask(last)
+    left = gas & (x < reg["left state"]["x_hi"])
+    drho = last["rho"][left] - last["exact_rho"][left]
+    dv = (last["v"] - last["exact_v"]) / regions["v_star"]
+    star = [float(np.mean(dv[gas & (x > g["x_lo"]) & (x < g["x_hi"])]))
+            for g in (reg["star, left of contact"], reg["star, right of contact"])]
+    return {"dxleft": float(first.param("dxleft")),
+            "lattice_bias": initial_states(first)["rho_l"] / float(first.param("rhol")) - 1,
+            "left_median_rel_rho": float(np.median(drho / last["exact_rho"][left])),
+            "left_L1_rho": float(np.sum(np.abs(drho))) / int(gas.sum()),
+            "star_left_rel_v": star[0], "star_right_rel_v": star[1],
+            "L1_rho": float(last.attr("L1_rho"))}

@@ -26,7 +26,8 @@ __all__ = [
     "EV_NAME", "SNAP_PATTERN", "EXACT_FIELDS", "L1_FIELDS", "TIME_RTOL",
     "ExactSolution", "Snapshot", "decode_attr", "snapshot_index", "list_snapshots",
     "load_snapshot", "load", "load_ev", "ev_column", "crash_files", "final_snapshot",
-    "snapshot_at", "gas_mask", "run_name", "is_isothermal",
+    "snapshot_at", "gas_mask", "run_name", "is_isothermal", "energy_change",
+    "eos_residuals", "smoothing_residual",
 ]
 
 EV_NAME = "ev.txt"
@@ -328,3 +329,32 @@ def run_name(outdir: str | Path) -> str:
 def is_isothermal(snap: Snapshot) -> bool:
     """True when the snapshot's eos attribute is 'isothermal'."""
     return str(snap.attr("eos")) == "isothermal"
+
+
+# ---- checks of what a run stored ----
+
+def energy_change(ev: dict[str, np.ndarray]) -> float:
+    """The largest relative change of the total energy over a run:
+    max_t |E(t) - E(0)| / |E(0)| with E = etot - ebound of an ev.txt table
+    (:func:`load_ev`): ebound, the energy the boundary particles gave the
+    gas, is left out of the balance when the table has it."""
+    etot = ev["etot"] - ev["ebound"] if "ebound" in ev else ev["etot"]
+    return float(np.max(np.abs(etot - etot[0])) / abs(etot[0]))
+
+
+def eos_residuals(snap: Snapshot) -> dict[str, float]:
+    """How far the gas particles of an ideal-gas snapshot are from its
+    equation of state, gamma being the root attribute ``gamma``:
+    ``{"P": max |P - (gamma - 1) rho u| / P,
+    "cs": max |cs - sqrt(gamma (gamma - 1) u)| / cs}``."""
+    gamma, gas = float(snap.attr("gamma")), gas_mask(snap)
+    rho, u, p, cs = (snap[q][gas] for q in ("rho", "u", "P", "cs"))
+    return {"P": float(np.max(np.abs(p - (gamma - 1) * rho * u) / p)),
+            "cs": float(np.max(np.abs(cs - np.sqrt(gamma * (gamma - 1) * u)) / cs))}
+
+
+def smoothing_residual(snap: Snapshot) -> float:
+    """How well the gas particles' smoothing lengths satisfy h = hfac m / rho
+    (the spec's eq. 7; hfac the root attribute): max |h rho / (hfac m) - 1|."""
+    gas, hfac = gas_mask(snap), float(snap.attr("hfac"))
+    return float(np.max(np.abs(snap["h"][gas] * snap["rho"][gas] / (hfac * snap["m"][gas]) - 1)))
