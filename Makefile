@@ -80,6 +80,7 @@ help:
 	@echo "  make sod-convergence  Sod L1 errors at 1x, 2x, 4x, 8x resolution"
 	@echo "  make hfac-study       wave period error and Sod velocity bias against hfac"
 	@echo "  make modern           the spec scheme beside gradh = 1 (and the best options)"
+	@echo "  make toro             Toro's tests 1-5, spec scheme and runs/best.in, with plots"
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make report-pdf       the PDF alone from the run outputs there are"
 	@echo "  make readme           README.md's and PERFORMANCE.md's tables from the runs"
@@ -353,7 +354,7 @@ TEX_STAMP = $(VENV)/.sph1d-tex
 # the longest run (inviscid Sod: its particles pair up and h shrinks) first,
 # so that make -j2 overlaps it with all the others
 REPORT_DATA = runs/sod_a0_b0/run.json wave wave-convergence wave-viscosity sod isoshock sod-convergence hfac-study \
-              modern
+              modern toro
 
 $(TEX_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
 	bash scripts/install-deps.sh --report
@@ -365,7 +366,7 @@ readme-figure: $(FIG)/sod_profiles.pdf
 
 # The README's tables (and PERFORMANCE.md's) from the runs of this build
 # (scripts/report/readme.py); the benchmark's from the last make bench.
-readme: wave sod isoshock modern readme-figure | $(DEPS_STAMP)
+readme: wave sod isoshock modern toro readme-figure | $(DEPS_STAMP)
 	$(PY) scripts/report/readme.py --readme README.md
 	$(PY) scripts/report/readme.py --readme PERFORMANCE.md
 

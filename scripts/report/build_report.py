@@ -29,7 +29,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from emit import ROOT, Emit, esc, tt  # noqa: E402
 
 # The report's parts, in the order of report.tex.
-PART_MODULES = ("part_setup", "part_wave", "part_shocks", "part_beyond", "part_modern")
+PART_MODULES = ("part_setup", "part_wave", "part_shocks", "part_beyond", "part_modern",
+                "part_toro")
 
 
 def git_describe() -> str:

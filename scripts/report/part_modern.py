@@ -75,7 +75,7 @@ def vsig(e: Emit) -> None:
     e.put("vsig", chosen=options(ch), n=str(v["sod"]["n"]), time=plain(v["sod"]["time"]),
           below=v["below_peers"], order=fix(v["convergence"]["order_v_1x_to_8x"], 2),
           drift=sci(v["energy_drift"], 2), avswitch=esc(ch["avswitch"]), alpha=esc(ch["alpha"]),
-          alphamin=esc(ch["alphamin"]), beta=esc(ch["beta"]), window=plain(v["toro_window"]),
+          alphamin=esc(ch["alphamin"]), beta=esc(ch["beta"]), window=", ".join(plain(w) for w in v["toro_window"]),
           isobest=sci(iso["best"]["rho"], 3), isomodern=sci(iso["modern"]["rho"], 3),
           gammabest=fix(wv["best"]["decay_rate"], 4), gammamodern=fix(wv["modern"]["decay_rate"], 4),
           errbest=pct(wv["best"]["rel_error"], 4), errmodern=pct(wv["modern"]["rel_error"], 4))

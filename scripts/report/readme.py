@@ -96,6 +96,17 @@ def modern_block() -> list[str]:
     return table(["figure", "spec scheme", "modern options"], rows)
 
 
+def toro_block() -> list[str]:
+    rows = []
+    for t in range(1, 6):
+        for suffix, scheme in (("", "spec"), ("_best", "`best.in`")):
+            run = RUNS / f"toro{t}{suffix}"
+            s = sph1d.final_snapshot(run)
+            rows.append([str(t), scheme] + [f"{s.L1[q]:.3e}" for q in ("rho", "v", "P")]
+                        + [f"{s.L1vol['rho']:.3e}", f"{sph1d.energy_change(sph1d.load_ev(run)):.1e}"])
+    return table(["test", "scheme", "L1(ρ)", "L1(v)", "L1(P)", "L1vol(ρ)", "\\|ΔE\\|/E"], rows)
+
+
 def bench_block() -> list[str]:
     b = json.loads((RUNS / "bench" / "bench.json").read_text())
     res = {(r["n"], r["threads"], r["policy"]): r for r in b["results"]}
@@ -111,12 +122,11 @@ def bench_block() -> list[str]:
         rows.append(row + [f"{one['peak_bytes_per_particle']:.0f}"])
     lines = table(["N", "1 thread", "2 threads", "speed-up", "2 threads, passive", "speed-up",
                    "bytes/particle"], rows)
-    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']}. "
-              "Targets judged by `make bench`:", ""]
-    for t in b["targets"]:
-        figs = ", ".join((f["label"] + " " if f["label"] else "") + g(f["value"], 3)
-                         for f in t["figures"])
-        lines.append(f"- {t['target']}: **{'met' if t['met'] else 'MISSED'}** ({figs})")
+    verdicts = [f"{t['target']}: **{'met' if t['met'] else 'MISSED'}** ("
+                + ", ".join((f["label"] + " " if f["label"] else "") + g(f["value"], 3)
+                            for f in t["figures"]) + ")" for t in b["targets"]]
+    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']}.", "",
+              "Targets judged by `make bench`: " + "; ".join(verdicts) + "."]
     return lines
 
 
@@ -124,6 +134,7 @@ BLOCKS: dict[str, tuple[Callable[[], list[str]], str]] = {
     "wave": (wave_block, "make wave"),
     "shocks": (shock_block, "make sod isoshock modern"),
     "modern": (modern_block, "make modern"),
+    "toro": (toro_block, "make toro"),
     "bench": (bench_block, "make bench"),
 }
 

@@ -78,10 +78,12 @@ def test_bad_command_line_words(tmp_path, word, expect):
     (["l1xmin=0.7"], ["'l1xmin'", "L1 window", "outside the domain"]),
     (["l1xmax=-0.6"], ["'l1xmax'", "L1 window", "outside the domain"]),
     (["l1xmin=0.2", "l1xmax=0.1"], ["'l1xmax'", "greater than l1xmin"]),
+    (["boundary=periodic"], ["'boundary'", "fixed|moving|wall"]),
 ])
-def test_bad_diaphragm_and_window_are_refused(tmp_path, words, expect):
+def test_bad_diaphragm_window_and_boundary_are_refused(tmp_path, words, expect):
     """The Riemann problem's diaphragm and the L1 window must lie in the
-    domain (runs/sod.in: [-0.5, 0.5]); nothing is written."""
+    domain (runs/sod.in: [-0.5, 0.5]), and its boundary be one of the
+    kinds; nothing is written."""
     out = tmp_path / "out"
     result = run([ROOT / "runs" / "sod.in", *words, f"outdir={out}"], tmp_path)
     assert result.returncode == 2, result.stderr
