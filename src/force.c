@@ -595,15 +595,19 @@ static void force_of(const struct params *par, const struct particles *p,
  * time. Each pair's terms of (2) and (10) conserve m (v^2/2 + u) between
  * its two particles, so the gas's energy changes at minus this rate when
  * the boundary particles' rates are set to 0 (step 14). In index order: the
- * same sum on any number of threads. */
+ * same sum on any number of threads and vector width. */
 static double block_boundary_power(const struct particles *p,
                                    const struct force_block *blk) {
+  const int s = blk->start, len = blk->end - blk->start;
+  const int *restrict type = p->type + s;
+  int any = 0; /* most blocks hold none: one vectorised look first */
+#pragma omp simd reduction(| : any)
+  for (int k = 0; k < len; k++)
+    any |= type[k] != PARTICLE_GAS;
   double power = 0.0;
-  for (int k = 0; k < blk->end - blk->start; k++) {
-    const int i = blk->start + k;
-    if (p->type[i] != PARTICLE_GAS)
-      power += p->m[i] * (p->v[i] * blk->a[k] + blk->dudt[k]);
-  }
+  for (int k = 0; any && k < len; k++)
+    if (type[k] != PARTICLE_GAS)
+      power += p->m[s + k] * (p->v[s + k] * blk->a[k] + blk->dudt[k]);
   return power;
 }
 
