@@ -676,46 +676,73 @@ KERNEL_INLINE void gradh_sums(kernel_shape f, kernel_shape df, double sigma,
 }
 
 /* One Newton-Raphson step of solve_h for every particle of the block not
- * yet converged; a particle that converges gets its h, rho and Omega.
- * Returns 1 when all have converged. */
-static int gradh_newton(const struct params *par, struct particles *p,
+ * yet converged: a particle that converges keeps its trial h, with its
+ * bracket and done = 1. Returns 1 when all have converged. */
+static int gradh_newton(const struct params *par, const struct particles *p,
                         struct gradh_block *blk) {
-  const int s = blk->start, len = blk->end - blk->start;
-  const double *restrict m = p->m + s;
+  const int len = blk->end - blk->start;
+  const double hfac = par->hfac, htol = par->htol;
+  const double *restrict m = p->m + blk->start;
   double *restrict h = blk->h, *restrict lo = blk->lo, *restrict hi = blk->hi;
   double *restrict done = blk->done;
   const double *restrict rho = blk->rho, *restrict drho_dh = blk->drho_dh;
-  double *restrict h_out = p->h + s, *restrict rho_out = p->rho + s;
-  double *restrict omega_out = p->omega + s;
   double all_done = 1.0;
+  /* Every operand is loaded before the selects, and every condition is a
+   * select of doubles: an && of comparisons (bytes) keeps gcc from
+   * vectorising the loop, and a select of a load becomes a masked load
+   * (vmaskmovpd), slow on AMD's Zen. */
 #pragma omp simd reduction(min : all_done)
   for (int k = 0; k < len; k++) {
-    const double target = m[k] * par->hfac; /* rho h at the root */
-    const double hk = h[k];
+    const double hk = h[k], lo_old = lo[k], hi_old = hi[k];
+    const double done_old = done[k];
+    const double target = m[k] * hfac; /* rho h at the root */
     const double fk = rho[k] - target / hk;
     const double dfk = drho_dh[k] + target / (hk * hk);
-    const double lo_k = fk < 0.0 ? hk : lo[k], hi_k = fk < 0.0 ? hi[k] : hk;
-    double next = hk - fk / dfk;
+    const double lo_k = fk < 0.0 ? hk : lo_old, hi_k = fk < 0.0 ? hi_old : hk;
+    const double newton = hk - fk / dfk;
     const double bisect = hi_k < HUGE_VAL ? 0.5 * (lo_k + hi_k) : 2.0 * hk;
-    next = next > lo_k && next < hi_k ? next : bisect;
-    const double converged = fabs(next - hk) <= par->htol * hk ? 1.0 : 0.0;
-    const double active = done[k] > 0.0 ? 0.0 : 1.0;
-    if (active > 0.0 && converged > 0.0) { /* as solve_h returns */
-      h_out[k] = hk;
-      rho_out[k] = rho[k];
-      omega_out[k] = 1.0 + hk * drho_dh[k] / rho[k];
-    }
-    lo[k] = active > 0.0 ? lo_k : lo[k];
-    hi[k] = active > 0.0 ? hi_k : hi[k];
-    h[k] = active > 0.0 && converged == 0.0 ? next : hk;
-    done[k] = active > 0.0 ? converged : 1.0;
-    all_done = done[k] < all_done ? done[k] : all_done;
+    const double next =
+        newton > lo_k ? (newton < hi_k ? newton : bisect) : bisect;
+    const double converged = fabs(next - hk) <= htol * hk ? 1.0 : 0.0;
+    const double active = done_old > 0.0 ? 0.0 : 1.0;
+    lo[k] = active > 0.0 ? lo_k : lo_old;
+    hi[k] = active > 0.0 ? hi_k : hi_old;
+    h[k] = active > 0.0 ? (converged > 0.0 ? hk : next) : hk;
+    const double done_k = active > 0.0 ? converged : 1.0;
+    done[k] = done_k;
+    all_done = done_k < all_done ? done_k : all_done;
   }
   return all_done > 0.0;
 }
 
+/* A converged block's h, 1/h, rho and Omega (Price 2012, eq. 26), and
+ * its gather width. The last iteration's sums are those of the h each
+ * particle converged at: a particle that has converged keeps its h, and
+ * its sums over a stencil of another width are the same (the terms
+ * beyond its support are exact zeros), so these are the values solve_h
+ * returns. Its 1/h and width are those of the h kept: what
+ * density_measure_widths would find. */
+static void gradh_block_store(struct particles *p,
+                              const struct gradh_block *blk, int b) {
+  const int s = blk->start, len = blk->end - blk->start;
+  const double *restrict h = blk->h, *restrict hinv = blk->hinv;
+  const double *restrict rho = blk->rho, *restrict drho_dh = blk->drho_dh;
+  double *restrict h_out = p->h + s, *restrict hinv_out = p->hinv + s;
+  double *restrict rho_out = p->rho + s, *restrict omega_out = p->omega + s;
+#pragma omp simd
+  for (int k = 0; k < len; k++) {
+    h_out[k] = h[k];
+    hinv_out[k] = hinv[k];
+    rho_out[k] = rho[k];
+    omega_out[k] = 1.0 + h[k] * drho_dh[k] / rho[k];
+  }
+  p->gather_width[b] = blk->width;
+}
+
 /* Block b solved: returns the index of its first particle that did not
- * converge in NEWTON_MAX_ITER iterations, or n. */
+ * converge in NEWTON_MAX_ITER iterations, or n. The block's particles
+ * that did converge then have their h, rho and Omega (as solve_h), the
+ * others the h they had. */
 KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
                                     const struct params *par,
                                     struct particles *p, int b) {
@@ -737,13 +764,23 @@ KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
     blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.hinv,
                                    p->support, blk.width);
     gradh_sums(f, df, sigma, p, &blk);
-    if (gradh_newton(par, p, &blk))
+    if (gradh_newton(par, p, &blk)) {
+      gradh_block_store(p, &blk, b);
       return p->n;
+    }
   }
-  for (int k = 0; k < len; k++)
-    if (!(blk.done[k] > 0.0))
-      return blk.start + k;
-  return p->n;
+  int first_failed = p->n;
+  for (int k = len - 1; k >= 0; k--) {
+    const int i = blk.start + k;
+    if (blk.done[k] > 0.0) { /* its h kept, and its sums of the last */
+      p->h[i] = blk.h[k];
+      p->rho[i] = blk.rho[k];
+      p->omega[i] = 1.0 + blk.h[k] * blk.drho_dh[k] / blk.rho[k];
+    } else {
+      first_failed = i;
+    }
+  }
+  return first_failed;
 }
 
 /* Block b with the kernel in use (each kernel gets its own loops: the
@@ -784,11 +821,12 @@ static int density_solve_gradh(const struct params *par, int ghosts,
                                struct particles *p) {
   const int n = p->n;
   for (int attempt = 0; attempt < 8; attempt++) {
-    const double reach_h = particles_max_h(p);
+    const double reach_h = ghosts ? particles_max_h(p) : 0.0;
     if (ghosts && ghosts_update(p, par->xmin, par->xmax) != 0)
       return -1;
     int first_failed = n;
-    if (p->nghost == 0) {
+    const int by_blocks = p->nghost == 0;
+    if (by_blocks) {
       first_failed = gradh_blocks(par, p);
     } else {
 #pragma omp parallel if (n >= PARALLEL_MIN_PARTICLES)
@@ -810,7 +848,10 @@ static int density_solve_gradh(const struct params *par, int ghosts,
                           p->id[first_failed], p->x[first_failed], par->htol,
                           (int)NEWTON_MAX_ITER);
     if (!ghosts || particles_max_h(p) <= reach_h) {
-      density_measure_widths(p);
+      if (by_blocks) /* the blocks have set 1/h and their gather widths */
+        density_pair_widths(p);
+      else
+        density_measure_widths(p);
       return 0;
     }
   }
