@@ -45,7 +45,7 @@ static const struct output_field FIELDS[] = {
     {"alpha", "none", "viscosity alpha of the particle, eq. (9)", PD(alpha)},
     {"dalpha", "1 / code time", "d alpha / dt (avswitch = mm97)", PD(dalpha)},
     {"divv", "1 / code time", "velocity divergence (avswitch)", PD(divv)},
-    {"type", "none", "0 gas, 1 boundary", PI_(type)},
+    {"type", "none", "0 gas, 1 boundary (in the ASCII layout 1 and 2)", PI_(type)},
     {"id", "none", "index at set-up", PI_(id)},
     {"exact_rho", "code mass / code length", "exact density", EX(rho)},
     {"exact_v", "code velocity", "exact velocity", EX(v)},
@@ -204,24 +204,49 @@ int io_write_hdf5(const char *path, const struct snapshot *s) {
   return rc;
 }
 
-/* ---- ASCII: "# x v m ..." labels, a time line, one row per particle ---- */
+/* ---- ASCII: the step-3 layout as SPLASH's ASCII reader takes it ----
+ * (read_data_ascii.f90, asciiutils.f90 of danieljprice/splash):
+ *  - a line "# x v m ..." of single-spaced labels, as many as columns;
+ *  - the time: the first header line whose first token after '#' reads as
+ *    a number and holds a decimal point (so "%.17e", never a bare "0");
+ *  - gamma, adiabatic only: the next header line reading as a number in
+ *    (1, 2];
+ *  - labels that map to SPLASH's quantities (x, v, m, h, rho, u, P) and no
+ *    other: a label containing "rho" takes the density column, the last
+ *    one winning, so the exact density is "exact_dens" here;
+ *  - types counted from 1 (1 gas, 2 boundary): SPLASH puts types <= 0 into
+ *    type 1. */
+
+static const char *ascii_label(const struct output_field *f) {
+  return strcmp(f->name, "exact_rho") == 0 ? "exact_dens" : f->name;
+}
+
+static int ascii_int(const struct output_field *f, int value) {
+  return strcmp(f->name, "type") == 0 ? value + 1 : value;
+}
+
+static void write_ascii_header(FILE *f, const struct snapshot *s) {
+  fputc('#', f);
+  for (int k = 0; k < NFIELDS; k++)
+    if (field_present(&FIELDS[k], s))
+      fprintf(f, " %s", ascii_label(&FIELDS[k]));
+  fprintf(f, "\n# %.17e   time\n", s->time);
+  if (s->par->eos == EOS_ADIABATIC)
+    fprintf(f, "# %.17g   gamma\n", s->par->gamma);
+}
 
 int io_write_ascii(const char *path, const struct snapshot *s) {
   FILE *f = fopen(path, "w");
   if (!f)
     return error_report("cannot create '%s': %s", path, strerror(errno));
-  fputc('#', f);
-  for (int k = 0; k < NFIELDS; k++)
-    if (field_present(&FIELDS[k], s))
-      fprintf(f, " %s", FIELDS[k].name);
-  fprintf(f, "\n# time = %.17g\n", s->time);
+  write_ascii_header(f, s);
   for (int i = 0; i < s->p->n; i++) {
     for (int k = 0; k < NFIELDS; k++) {
       if (!field_present(&FIELDS[k], s))
         continue;
       const void *array = field_array(&FIELDS[k], s);
       if (FIELDS[k].source == FROM_PARTICLES_INT)
-        fprintf(f, " %d", ((const int *)array)[i]);
+        fprintf(f, " %d", ascii_int(&FIELDS[k], ((const int *)array)[i]));
       else
         fprintf(f, " % .17e", ((const double *)array)[i]);
     }

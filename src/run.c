@@ -476,8 +476,11 @@ int run_print_exact(const struct params *par, double t, int npoints) {
     free(x);
     return EXIT_FAILURE;
   }
-  printf("# x rho v P u   (exact solution of problem %s at t = %.17g)\n",
-         prob->name, t);
+  /* As the ASCII snapshots (io.c): labels, then the time with a decimal
+   * point first on its line; no '=' (SPLASH's --exact= reader drops every
+   * label before one). */
+  printf("# x rho v P u\n# %.17e   time: the exact solution of problem %s\n",
+         t, prob->name);
   for (int i = 0; i < npoints; i++)
     printf("%.17g %.17g %.17g %.17g %.17g\n", x[i], e.rho[i], e.v[i], e.P[i],
            e.u[i]);

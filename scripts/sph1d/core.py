@@ -49,10 +49,11 @@ def sph1d_binary() -> Path:
 
 
 def _exact_header_time(header: str, source: str) -> float:
-    """The 't = T' of the `sph1d exact` header line."""
-    if "t =" not in header:
-        raise ValueError(f"{source}: header line has no 't = ...': {header!r}")
-    return float(header.split("t =", 1)[1].split()[0].rstrip(")"))
+    """The time of the `sph1d exact` header's second line, "# T   time: ..."."""
+    words = header.lstrip("#").split()
+    if len(words) < 2 or words[1] != "time:":
+        raise ValueError(f"{source}: second header line is not '# T   time: ...': {header!r}")
+    return float(words[0])
 
 
 def _param_value(value: Any) -> str:
@@ -76,12 +77,12 @@ def _run_exact(param_file: Path, words: list[str], t: float,
     if result.returncode != 0:
         raise RuntimeError(f"{source}: exit {result.returncode}: {result.stderr.strip()}")
     lines = result.stdout.splitlines()
-    if not lines or not lines[0].startswith("#"):
-        raise ValueError(f"{source}: output does not start with a '#' header line")
-    names = lines[0].lstrip("#").split("(")[0].split()
+    if len(lines) < 2 or not (lines[0].startswith("#") and lines[1].startswith("#")):
+        raise ValueError(f"{source}: output does not start with two '#' header lines")
+    names = lines[0].lstrip("#").split()
     if tuple(names) != EXACT_COLUMNS:
         raise ValueError(f"{source}: columns {names}, expected {list(EXACT_COLUMNS)}")
-    t_header = _exact_header_time(lines[0], source)
+    t_header = _exact_header_time(lines[1], source)
     if abs(t_header - t) > TIME_RTOL * max(abs(t), 1.0):
         raise ValueError(f"{source}: header time {t_header!r} is not the requested {t!r}")
     table = np.loadtxt(io.StringIO(result.stdout), comments="#", ndmin=2)

@@ -51,11 +51,15 @@ def test_roundtrip_and_attributes(tmp_path):
     # The ASCII twin holds the same numbers (17 significant digits).
     lines = (out / "snap_00000.dat").read_text().splitlines()
     labels = lines[0].lstrip("# ").split()
-    assert labels[:len(FIELDS)] == FIELDS and lines[1].startswith("# time = 0")
+    assert labels[:len(FIELDS)] == FIELDS and lines[1].split()[1:] == ["0.00000000000000000e+00", "time"]
     table = np.loadtxt(out / "snap_00000.dat")
     with h5py.File(out / "snap_00000.h5") as f:
         for k, name in enumerate(labels):
-            np.testing.assert_array_equal(table[:, k], f[name][:])
+            # the ASCII layout's names and type numbers are SPLASH's (io.c;
+            # tests/interface/test_splash_layout.py)
+            dataset = f["exact_rho" if name == "exact_dens" else name][:]
+            expected = dataset + 1 if name == "type" else dataset
+            np.testing.assert_array_equal(table[:, k], expected)
     # Snapshots land exactly on the multiples of dtout.
     with h5py.File(out / "snap_00002.h5") as f:
         assert f.attrs["time"] == 2 * 0.05
