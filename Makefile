@@ -364,6 +364,15 @@ $(TEX_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
 readme-figure: $(FIG)/sod_profiles.pdf
 	@mkdir -p runs/readme && cp $(FIG)/sod_profiles.png runs/readme/sod_profiles.png
 
+# The README's SPLASH picture: Sod with ASCII output, drawn by SPLASH itself
+# from the side files the run writes (needs splash on the PATH).
+.PHONY: readme-splash
+readme-splash: $(BIN)/sph1d
+	@command -v splash > /dev/null || { echo "make readme-splash: no splash on the PATH"; exit 2; }
+	$(SPH) runs/sod.in output=both outdir=runs/sod_splash overwrite=1 > /dev/null
+	cd runs/sod_splash && splash -p splash -multi -dev /png snap_00004.dat < /dev/null > splash.log
+	@mkdir -p runs/readme && cp runs/sod_splash/splash.png runs/readme/sod_splash.png
+
 # The README's tables (and PERFORMANCE.md's) from the runs of this build
 # (scripts/report/readme.py); the benchmark's from the last make bench.
 readme: wave sod isoshock modern toro readme-figure | $(DEPS_STAMP)

@@ -225,6 +225,16 @@ static int ascii_int(const struct output_field *f, int value) {
   return strcmp(f->name, "type") == 0 ? value + 1 : value;
 }
 
+int io_ascii_column(const char *name) {
+  int column = 0;
+  for (int k = 0; k < NFIELDS; k++) {
+    column++;
+    if (strcmp(FIELDS[k].name, name) == 0)
+      return column;
+  }
+  return -1;
+}
+
 static void write_ascii_header(FILE *f, const struct snapshot *s) {
   fputc('#', f);
   for (int k = 0; k < NFIELDS; k++)

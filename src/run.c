@@ -13,6 +13,7 @@
 #include "sph/outdir.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
+#include "sph/splash.h"
 
 #include <errno.h>
 #include <math.h>
@@ -382,7 +383,7 @@ static int start(struct run_state *r) {
   if (outdir_prepare(r->par) != 0 ||
       outdir_write_text(r->par->outdir, "params.used", write_params_used,
                         r->par) != 0 ||
-      open_ev(r, 0) != 0)
+      splash_write_files(r->par) != 0 || open_ev(r, 0) != 0)
     return -1;
   const struct diag_row row = diag_compute(&r->p, r->step, r->t, 0.0);
   if (log_row(r, &row) != 0 || check_health(r) != 0)

@@ -41,4 +41,8 @@ int io_read_particles(const char *path, struct particles *p, double *time,
 /* The version string baked in at build time (git revision). */
 const char *io_version(void);
 
+/* The 1-based column of field `name` in the ASCII snapshots (the exact
+ * fields come last, so a field's column does not depend on them), or -1. */
+int io_ascii_column(const char *name);
+
 #endif

@@ -23,6 +23,7 @@ writes down as small functions and holds the output to:
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -131,3 +132,75 @@ def test_exact_output_as_splash_reads_it() -> None:
     assert found["labels"] == ["x", "rho", "v", "P", "u"]
     assert found["time"] == 0.2
     assert np.loadtxt(lines, comments="#").shape == (11, 5)
+
+
+# The namelist groups SPLASH's defaults_read reads, in its order (src/defaults.f90).
+SPLASH_GROUPS = ["dataopts", "plotopts", "pageopts", "renderopts", "vectoropts", "xsecrotopts",
+                 "powerspecopts", "exactopts", "exactparams", "multi", "shapeopts", "calcopts",
+                 "animopts"]
+
+
+def namelist(text: str) -> dict[str, dict[str, str]]:
+    """The groups of a Fortran namelist file: {group: {name: value}}."""
+    groups: dict[str, dict[str, str]] = {}
+    current = None
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith("&"):
+            current = groups.setdefault(line[1:].lower(), {})
+        elif line == "/":
+            current = None
+        elif current is not None and "=" in line:
+            name, value = line.split("=", 1)
+            current[name.strip().lower()] = value.strip()
+    return groups
+
+
+@pytest.mark.parametrize("param, words, gamma, states", [
+    ("sod.in", (), 1.4, [[1.0, 0.125], [1.0, 0.1], [0.0, 0.0]]),
+    ("isoshock.in", (), 1.0, [[1.0, 0.1], [1.0, 0.1], [0.0, 0.0]]),  # P = cs^2 rho, cs = 1
+    ("toro2.in", ("nmax=4000",), 1.4, [[1.0, 1.0], [0.4, 0.4], [-2.0, 2.0]]),
+])
+def test_splash_side_files_of_a_shock_tube(tmp_path: Path, param: str, words: tuple,
+                                           gamma: float, states: list) -> None:
+    """snap.shk (where SPLASH looks for snap_NNNNN.dat's states: "rhoL rhoR",
+    "PL PR", "vL vR") and splash.defaults (every group in SPLASH's order; the
+    shock-tube solution with the run's gamma and diaphragm; rho, v, P, u)."""
+    out = run(param, tmp_path / "run", "tmax=0.01", "dtout=0.01", *words)
+    np.testing.assert_allclose(np.loadtxt(out / "snap.shk"), states, rtol=1e-15)
+    groups = namelist((out / "splash.defaults").read_text())
+    assert list(groups) == SPLASH_GROUPS
+    assert groups["plotopts"]["iexact"] == "3"
+    exact = groups["exactparams"]
+    assert float(exact["gamma_exact"]) == gamma and exact["use_gamma_exact"] == "T"
+    assert float(exact["xshock"]) == (0.5 if param.startswith("toro") else 0.0)
+    labels = (out / "snap_00000.dat").read_text().splitlines()[0].lstrip("# ").split()
+    panels = [labels[int(c) - 1] for c in groups["multi"]["multiploty"].split(",")]
+    assert panels == ["rho", "v", "P", "u"]
+    assert {labels[int(c) - 1] for c in groups["multi"]["multiplotx"].split(",")} == {"x"}
+
+
+def test_no_splash_files_without_ascii_output(tmp_path: Path) -> None:
+    done = subprocess.run([str(BIN), str(ROOT / "runs" / "sod.in"), f"outdir={tmp_path / 'o'}",
+                           "tmax=0.01", "dtout=0.01"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert not (tmp_path / "o" / "snap.shk").exists()
+    assert not (tmp_path / "o" / "splash.defaults").exists()
+
+
+@pytest.mark.skipif(shutil.which("splash") is None, reason="no splash on the PATH")
+def test_splash_renders_sod_with_its_exact_solution(tmp_path: Path) -> None:
+    """SPLASH itself (when installed): `splash -p OUTDIR/splash -multi` on
+    Sod's last ASCII snapshot reads the time and gamma, draws rho, v, P and
+    u with the shock-tube solution, and finds it close to the particles."""
+    out = run("sod.in", tmp_path / "sod")
+    done = subprocess.run(["splash", "-p", str(out / "splash"), "-multi", "-dev", "/png",
+                           str(out / "snap_00004.dat")], cwd=tmp_path, stdin=subprocess.DEVNULL,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    log = done.stdout
+    assert "setting time =   0.2" in log and "setting gamma =    1.39999" in log
+    assert log.count("Plotting exact Riemann solution at t =   0.2") == 4
+    errors = [float(line.split()[3]) for line in log.splitlines() if "L1 err =" in line]
+    assert len(errors) == 4 and max(errors) < 2e-2, errors  # rho, v, P, u against the exact
+    assert (tmp_path / "splash.png").stat().st_size > 10000
