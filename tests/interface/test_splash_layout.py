@@ -204,3 +204,21 @@ def test_splash_renders_sod_with_its_exact_solution(tmp_path: Path) -> None:
     errors = [float(line.split()[3]) for line in log.splitlines() if "L1 err =" in line]
     assert len(errors) == 4 and max(errors) < 2e-2, errors  # rho, v, P, u against the exact
     assert (tmp_path / "splash.png").stat().st_size > 10000
+
+
+@pytest.mark.skipif(shutil.which("splash") is None, reason="no splash on the PATH")
+def test_splash_reads_sph1d_exact(tmp_path: Path) -> None:
+    """SPLASH itself: `splash --exact=FILE` maps sph1d exact's columns by
+    their labels (x and rho for a rho-x plot) and measures the particles
+    against them."""
+    out = run("sod.in", tmp_path / "sod")
+    exact = subprocess.run([str(BIN), "exact", str(ROOT / "runs" / "sod.in"), "t=0.2",
+                            "npoints=2001"], capture_output=True, text=True, timeout=60, check=True)
+    (tmp_path / "exact.txt").write_text(exact.stdout)
+    done = subprocess.run(["splash", f"--exact={tmp_path / 'exact.txt'}", "-x", "1", "-y", "5",
+                           "-dev", "/png", str(out / "snap_00004.dat")], cwd=tmp_path,
+                          stdin=subprocess.DEVNULL, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "reading x and rho from" in done.stdout
+    errors = [float(line.split()[3]) for line in done.stdout.splitlines() if "L1 err =" in line]
+    assert len(errors) == 1 and errors[0] < 1e-2, done.stdout
