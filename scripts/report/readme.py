@@ -99,12 +99,12 @@ def modern_block() -> list[str]:
 def toro_block() -> list[str]:
     rows = []
     for t in range(1, 6):
-        for suffix, scheme in (("", "spec"), ("_best", "`best.in`")):
-            run = RUNS / f"toro{t}{suffix}"
-            s = sph1d.final_snapshot(run)
-            rows.append([str(t), scheme] + [f"{s.L1[q]:.3e}" for q in ("rho", "v", "P")]
-                        + [f"{s.L1vol['rho']:.3e}", f"{sph1d.energy_change(sph1d.load_ev(run)):.1e}"])
-    return table(["test", "scheme", "L1(ρ)", "L1(v)", "L1(P)", "L1vol(ρ)", "\\|ΔE\\|/E"], rows)
+        spec, best = (RUNS / f"toro{t}{suffix}" for suffix in ("", "_best"))
+        s, b = sph1d.final_snapshot(spec), sph1d.final_snapshot(best)
+        drift = max(sph1d.energy_change(sph1d.load_ev(d)) for d in (spec, best))
+        rows.append([str(t)] + [f"{s.L1[q]:.2e} / {b.L1[q]:.2e}" for q in ("rho", "v", "P")]
+                    + [f"{s.L1vol['rho']:.2e} / {b.L1vol['rho']:.2e}", f"{drift:.1e}"])
+    return table(["test", "L1(ρ)", "L1(v)", "L1(P)", "L1vol(ρ)", "max \\|ΔE\\|/E"], rows)
 
 
 def bench_block() -> list[str]:
