@@ -350,6 +350,20 @@ static int read_dataset(hid_t file, const struct output_field *f,
   return 0;
 }
 
+int io_read_count(const char *path, int *n) {
+  const hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    return error_report("cannot open snapshot '%s'", path);
+  char text[64];
+  const int rc = attr_as_text(file, "n", text, sizeof text);
+  H5Fclose(file);
+  const long count = rc == 0 ? strtol(text, NULL, 10) : -1;
+  if (count < 1 || count > 200000000)
+    return error_report("'%s': its attribute 'n' is not a particle count", path);
+  *n = (int)count;
+  return 0;
+}
+
 int io_read_ledger(const char *path, double *ebound, double *power) {
   *ebound = *power = 0.0;
   const hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);

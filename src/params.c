@@ -23,8 +23,9 @@
 static const struct param_spec TABLE[] = {
     {"problem", PARAM_CHOICE, P_OFF(problem), "wave", 0, 0, "wave|shocktube",
      "initial conditions: periodic linear sound wave, or a Riemann problem"},
-    {"nmax", PARAM_INT, P_OFF(nmax), "100000", 1, 200000000, NULL,
-     "capacity: real particles plus periodic ghosts (spec step 1)"},
+    {"nmax", PARAM_INT, P_OFF(nmax), "100000", 0, 200000000, NULL,
+     "capacity: real particles plus ghosts (spec step 1); auto (or 0): "
+     "what the set-up makes, with room for twice its ghosts"},
     {"nx", PARAM_INT, P_OFF(nx), "100", 2, 100000000, NULL,
      "wave: number of particles across the box"},
     {"xmin", PARAM_DOUBLE, P_OFF(xmin), "0", -BIG, BIG, NULL,
@@ -295,7 +296,9 @@ static int assign(struct params *p, char *key, char *value, const char *where,
   if (seen[i])
     return error_report("%s: key '%s' given twice (first at %s)", where, key,
                         p->origin[i]);
-  if (set_value(p, &TABLE[i], value, where) != 0)
+  /* nmax = auto is its 0 (the table's integers are numbers only) */
+  const int auto_nmax = strcmp(key, "nmax") == 0 && strcmp(value, "auto") == 0;
+  if (set_value(p, &TABLE[i], auto_nmax ? "0" : value, where) != 0)
     return -1;
   seen[i] = 1;
   snprintf(p->origin[i], PARAMS_ORIGINLEN, "%s", where);
@@ -484,7 +487,7 @@ int params_load(struct params *p, const char *path, int argc,
 }
 
 int params_check_setup(const struct params *p, int n, int nghost_max) {
-  if (n + nghost_max > p->nmax)
+  if (p->nmax > 0 && n + nghost_max > p->nmax)
     return error_report_key(p->origin[params_find("nmax")], "nmax",
                             "value %d is too small: the setup made n = %d "
                             "particles and needs room for %d ghosts (set "

@@ -42,9 +42,15 @@ static double wave_u0(const struct params *par) {
   return 0.0;
 }
 
+static void wave_size(const struct params *par, int *n, int *nghost) {
+  *n = par->nx;
+  *nghost = ghost_room(par);
+}
+
 static int wave_setup(const struct params *par, struct particles *p) {
-  const int n = par->nx;
-  if (check_fits(par, n, ghost_room(par)) < 0)
+  int n, nghost;
+  wave_size(par, &n, &nghost);
+  if (check_fits(par, n, nghost) < 0)
     return -1;
   const double dx = (par->xmax - par->xmin) / n;
   const double k = wave_k(par), amp = par->amplitude * par->cs;
@@ -122,17 +128,30 @@ static void place(const struct params *par, struct particles *p, int i,
 /* Particles at the middles of cells of width dxleft on [xmin, 0) and
  * dxright on [0, xmax], so the diaphragm sits exactly at x = 0 and the
  * spacing sets the density (step 13). */
+/* The particles left and right of the diaphragm (step 13). */
+static void shock_counts(const struct params *par, int *nl, int *nr) {
+  *nl = spacings_in(par->x0 - par->xmin, par->dxleft);
+  *nr = spacings_in(par->xmax - par->x0, shock_dxright(par));
+}
+
+static void shock_size(const struct params *par, int *n, int *nghost) {
+  int nl, nr;
+  shock_counts(par, &nl, &nr);
+  *n = nl + nr;
+  *nghost = par->boundary == BOUNDARY_WALL ? ghost_room(par) : 0;
+}
+
 static int shock_setup(const struct params *par, struct particles *p) {
   const double dxl = par->dxleft, dxr = shock_dxright(par);
-  const int nl = spacings_in(par->x0 - par->xmin, dxl);
-  const int nr = spacings_in(par->xmax - par->x0, dxr);
-  const int n = nl + nr;
+  int nl, nr, n, nghost;
+  shock_counts(par, &nl, &nr);
+  shock_size(par, &n, &nghost);
   if (nl < 1 || nr < 1)
     return error_report("the shock tube needs particles on both sides: "
                         "dxleft = %g, dxright = %g for xmin = %g, xmax = %g",
                         dxl, dxr, par->xmin, par->xmax);
   const int walls = par->boundary == BOUNDARY_WALL;
-  if (check_fits(par, n, walls ? ghost_room(par) : 0) < 0)
+  if (check_fits(par, n, nghost) < 0)
     return -1;
   p->n = n;
   p->nghost = 0;
@@ -196,12 +215,12 @@ static int shock_exact(const struct params *par, double t, const double *x,
 /* The order follows enum problem_kind and the `problem` choices. */
 static const struct problem TABLE[] = {
     {"wave", "periodic isothermal linear standing wave (steps 2-12)", 1,
-     wave_setup, wave_exact},
+     wave_setup, wave_size, wave_exact},
     {"shocktube",
      "Riemann problem with the diaphragm at x = x0; fixed or moving "
      "boundary particles, or reflecting walls "
      "(steps 13-20)",
-     0, shock_setup, shock_exact},
+     0, shock_setup, shock_size, shock_exact},
 };
 
 int problems_count(void) { return (int)(sizeof TABLE / sizeof TABLE[0]); }

@@ -360,18 +360,28 @@ static int evolve(struct run_state *r) {
   return 0;
 }
 
-static int allocate(struct run_state *r) {
-  if (particles_alloc(&r->p, r->par->nmax) != 0)
+/* The arrays for nmax particles; with nmax = auto (0), for the n real
+ * particles of the set-up (or of the snapshot a restart reads) and twice
+ * the ghost room the set-up reserves, so that an h that grows a little
+ * still finds its ghosts room. */
+static int allocate(struct run_state *r, int n_restart) {
+  int capacity = r->par->nmax;
+  if (capacity == 0) {
+    int n, nghost;
+    r->prob->size(r->par, &n, &nghost);
+    capacity = (n_restart > 0 ? n_restart : n) + 2 * nghost;
+  }
+  if (particles_alloc(&r->p, capacity) != 0)
     return error_report_key(r->par->origin[params_find("nmax")], "nmax",
-                            "cannot allocate %d particles", r->par->nmax);
+                            "cannot allocate %d particles", capacity);
   return 0;
 }
 
 static int start(struct run_state *r) {
-  if (allocate(r) != 0 || r->prob->setup(r->par, &r->p) < 0)
+  if (allocate(r, 0) != 0 || r->prob->setup(r->par, &r->p) < 0)
     return -1;
-  printf(" set-up: problem %s, n = %d particles (nmax = %d)\n",
-         r->prob->name, r->p.n, r->par->nmax);
+  printf(" set-up: problem %s, n = %d particles (nmax = %d%s)\n",
+         r->prob->name, r->p.n, r->p.capacity, r->par->nmax ? "" : ", auto");
   if (setup_warning(r->par))
     fprintf(stderr, "sph1d: warning: %s\n", setup_warning(r->par));
   if (alloc_exact(r) != 0)
@@ -405,7 +415,9 @@ static int resume(struct run_state *r, const char *snapshot) {
       strcmp(tail, "h5") != 0)
     return error_report("'%s': a restart needs a snap_NNNNN.h5 snapshot",
                         snapshot);
-  if (allocate(r) != 0 ||
+  int n_snapshot = 0;
+  if ((r->par->nmax == 0 && io_read_count(snapshot, &n_snapshot) != 0) ||
+      allocate(r, n_snapshot) != 0 ||
       io_read_particles(snapshot, &r->p, &r->t, &r->step) != 0 ||
       io_read_ledger(snapshot, &r->ebound, &r->boundary_power) != 0 ||
       alloc_exact(r) != 0)

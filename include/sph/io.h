@@ -31,6 +31,9 @@ int io_write_ascii(const char *path, const struct snapshot *s);
  * the defaults), then its particles, time and step. p must be allocated.
  * Return 0, or -1 with a message. */
 int io_read_params(const char *path, struct params *par);
+/* The particle count (attribute n) of a snapshot, for nmax = auto. */
+int io_read_count(const char *path, int *n);
+
 /* The boundary's energy ledger of a snapshot (attributes ebound and
  * boundary_power; 0 and 0 in a snapshot from before they existed). */
 int io_read_ledger(const char *path, double *ebound, double *power);

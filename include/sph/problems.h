@@ -18,6 +18,9 @@ struct problem {
   /* Places the particles; n is an output (spec step 2). Returns n, or -1
    * with a message when they do not fit in nmax. */
   int (*setup)(const struct params *par, struct particles *p);
+  /* The particles the set-up makes and the ghost room it reserves, without
+   * making them (nmax = auto). */
+  void (*size)(const struct params *par, int *n, int *nghost);
   /* The exact solution at time t at the positions x[0..n-1]. Returns 0, or
    * -1 with a message in errbuf. */
   int (*exact)(const struct params *par, double t, const double *x, int n,

@@ -158,3 +158,30 @@ def test_each_kernel_has_its_own_default_hfac(tmp_path, kernel, hfac):
     assert result.returncode == 0, result.stderr
     used = (out / "params.used").read_text()
     assert f"hfac       = {hfac} " in used and f"default of kernel {kernel}" in used
+
+
+def test_nmax_auto_sizes_the_arrays(tmp_path):
+    """nmax = auto (or 0) takes what the set-up makes: a finer Sod tube needs
+    no second parameter worked out by hand; a restart of such a run sizes
+    itself from the snapshot."""
+    out = tmp_path / "fine"
+    done = run([ROOT / "runs" / "sod.in", "dxleft=2e-4", "nmax=auto", "tmax=0.02",
+                "dtout=0.01", f"outdir={out}"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "n = 2812 particles (nmax = 2812, auto)" in done.stdout
+    again = run(["--restart", out / "snap_00001.h5"], tmp_path)
+    assert again.returncode == 0, again.stderr
+    wave = run([ROOT / "runs" / "wave.in", "nx=500", "nmax=0", "tmax=0.01",
+                f"outdir={tmp_path / 'wave'}"], tmp_path)
+    assert wave.returncode == 0 and "auto)" in wave.stdout, wave.stderr
+
+
+@pytest.mark.parametrize("value, expect", [
+    ("-1", "out of range"), ("lots", "not a number"), ("10", "too small"),
+])
+def test_bad_nmax_is_still_refused(tmp_path, value, expect):
+    out = tmp_path / "out"
+    done = run([ROOT / "runs" / "sod.in", f"nmax={value}", f"outdir={out}"], tmp_path)
+    assert done.returncode in (1, 2), done.stderr  # 2: the parser; 1: the set-up
+    assert "key 'nmax'" in done.stderr and expect in done.stderr
+    assert not out.exists()
