@@ -131,6 +131,9 @@ static const struct param_spec TABLE[] = {
      "stop after this many steps (0: run to tmax); benchmarks"},
     {"overwrite", PARAM_INT, P_OFF(overwrite), "0", 0, 1, NULL,
      "1: allow writing into an outdir that already holds snapshots"},
+    {"quiet", PARAM_INT, P_OFF(quiet), "0", 0, 1, NULL,
+     "1: no progress (a status line on a terminal, else a line per "
+     "snapshot)"},
 };
 
 enum { NTABLE = sizeof(TABLE) / sizeof(TABLE[0]) };

@@ -13,6 +13,7 @@
 #include "sph/outdir.h"
 #include "sph/particles.h"
 #include "sph/problems.h"
+#include "sph/progress.h"
 #include "sph/splash.h"
 
 #include <errno.h>
@@ -306,7 +307,7 @@ static double step_towards(double dt, double remaining, int *lands) {
   return dt;
 }
 
-static int evolve(struct run_state *r) {
+static int evolve_steps(struct run_state *r, struct progress *progress) {
   const double tmax = r->par->tmax;
   long tiny_steps = 0; /* steps in a row with dt below the stall floor */
   double dt_cfl = integrate_timestep(r->par, &r->p);
@@ -348,16 +349,26 @@ static int evolve(struct run_state *r) {
     if (log_row(r, &row) != 0 || (!checks.healthy && check_health(r) != 0))
       return -1;
     dt_cfl = checks.dt_cfl;
+    progress_step(progress, r->step, r->t, tmax, dt, r->p.n);
     const int stop = r->par->maxsteps > 0 && r->steps_run >= r->par->maxsteps;
     if (lands || stop) {
       if (write_snapshot(r, "snap", r->next_snapshot) != 0)
         return -1;
+      progress_snapshot(progress, r->next_snapshot, r->step, r->t);
       r->next_snapshot++;
     }
     if (stop)
       break;
   }
   return 0;
+}
+
+/* The time loop, with its progress lines (progress.h). */
+static int evolve(struct run_state *r) {
+  struct progress progress = progress_start(r->par, r->step);
+  const int rc = evolve_steps(r, &progress);
+  progress_end(&progress);
+  return rc;
 }
 
 /* The arrays for nmax particles; with nmax = auto (0), for the n real

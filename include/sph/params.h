@@ -64,6 +64,7 @@ struct params {
   int output; /* enum output_kind */
   int maxsteps;
   int overwrite;
+  int quiet; /* 1: no progress lines */
 
   /* Where each value came from ("default", "runs/wave.in:3",
    * "command line argument 2"), indexed like the table. */
