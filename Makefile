@@ -81,6 +81,7 @@ help:
 	@echo "  make hfac-study       wave period error and Sod velocity bias against hfac"
 	@echo "  make modern           the spec scheme beside gradh = 1 (and the best options)"
 	@echo "  make toro             Toro's tests 1-5, spec scheme and runs/best.in, with plots"
+	@echo "  make movie            runs/movies/sod.mp4 and wave_visc.mp4 (and .gif), exact solution overlaid"
 	@echo "  make report           everything above, then runs/report/report.pdf"
 	@echo "  make report-pdf       the PDF alone from the run outputs there are"
 	@echo "  make readme           README.md's and PERFORMANCE.md's tables from the runs"
@@ -363,6 +364,21 @@ $(TEX_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
 .PHONY: report report-data report-pdf readme readme-figure
 readme-figure: $(FIG)/sod_profiles.pdf
 	@mkdir -p runs/readme && cp $(FIG)/sod_profiles.png runs/readme/sod_profiles.png
+
+# ---- movies: a run's snapshots animated (scripts/movie.py), mp4 and gif ----
+MOVIE_STAMP = $(VENV)/.sph1d-movie
+$(MOVIE_STAMP): scripts/install-deps.sh | $(DEPS_STAMP)
+	bash scripts/install-deps.sh --movie
+	@touch $@
+MOVIES = runs/movies
+# the runs the movies need: 100 frames of Sod, the viscous wave's 100
+$(eval $(call RUN,movie_sod,runs/sod.in,dtout=0.002 nmax=auto))
+$(eval $(call RUN,movie_wave_visc,runs/wave_visc.in,))
+$(MOVIES)/%.mp4: runs/movie_%/run.json scripts/movie.py $(SNAP_PY) | $(MOVIE_STAMP)
+	$(PY) scripts/movie.py runs/movie_$* --out $(MOVIES)/$* > runs/logs/movie_$*.log
+.PHONY: movie
+movie: $(MOVIES)/sod.mp4 $(MOVIES)/wave_visc.mp4
+	@mkdir -p runs/readme && cp $(MOVIES)/sod_frame050.png runs/readme/sod_movie_frame.png
 
 # The README's SPLASH picture: Sod with ASCII output, drawn by SPLASH itself
 # from the side files the run writes (needs splash on the PATH).

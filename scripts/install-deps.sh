@@ -6,6 +6,7 @@
 #   scripts/install-deps.sh            build, test and analysis
 #   scripts/install-deps.sh --report   also pdflatex for `make report`
 #   scripts/install-deps.sh --hardening  clang (libFuzzer), valgrind
+#   scripts/install-deps.sh --movie    ffmpeg for `make movie`
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,6 +15,9 @@ packages=(build-essential pkg-config libhdf5-dev hdf5-tools libgsl-dev
 if [[ "${1:-}" == "--report" ]]; then
   packages+=(texlive-latex-base texlive-latex-recommended
              texlive-latex-extra texlive-fonts-recommended poppler-utils)
+fi
+if [[ "${1:-}" == "--movie" ]]; then
+  packages+=(ffmpeg)
 fi
 if [[ "${1:-}" == "--hardening" ]]; then
   packages+=(clang libclang-rt-dev libomp-dev valgrind)
