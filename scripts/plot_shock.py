@@ -32,6 +32,7 @@ import numpy as np  # noqa: E402
 
 from sph1d.core import exact_grid  # noqa: E402
 from sph1d.plotting import run_and_report, save_figure  # noqa: E402
+from sph1d.shocks import in_l1_window  # noqa: E402
 from sph1d.snapshots import (Snapshot, final_snapshot, gas_mask, is_isothermal,  # noqa: E402
                              run_name)
 
@@ -102,9 +103,7 @@ def l1_error(snap: Snapshot, name: str) -> float:
     key = f"L1_{name}"
     if key in snap.attrs:
         return float(snap.attrs[key])
-    gas = gas_mask(snap)
-    if "L1_xmin" in snap.attrs:
-        gas &= (snap["x"] >= snap.attrs["L1_xmin"]) & (snap["x"] <= snap.attrs["L1_xmax"])
+    gas = gas_mask(snap) & in_l1_window(snap)
     return float(np.mean(np.abs(sph_values(snap, name)[gas] - exact_at_particles(snap, name)[gas])))
 
 

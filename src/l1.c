@@ -13,8 +13,12 @@ struct l1_errors l1_measure(const struct params *par,
                             const struct exact_fields *exact) {
   struct l1_errors e = {0};
   l1_window(par, &e.lo, &e.hi);
+  /* The particles are taken in [l1xmin, l1xmax] as given: by default
+   * every gas particle, one that has left the domain included (as the spec's
+   * L1 is); the window clipped to the domain is the volume form's length. */
   for (int i = 0; i < p->n; i++) {
-    if (p->type[i] != PARTICLE_GAS || p->x[i] < e.lo || p->x[i] > e.hi)
+    if (p->type[i] != PARTICLE_GAS || p->x[i] < par->l1xmin ||
+        p->x[i] > par->l1xmax)
       continue;
     const double d_rho = fabs(p->rho[i] - exact->rho[i]);
     const double d_v = fabs(p->v[i] - exact->v[i]);

@@ -6,8 +6,9 @@
 #include "sph/problems.h"
 
 /* The L1 errors of a state against the exact solution, over the gas
- * particles with x in the window [lo, hi]: the parameters l1xmin and
- * l1xmax clipped to the domain (by default the whole domain).
+ * particles with x in [l1xmin, l1xmax] (by default all of them); [lo, hi]
+ * is that window clipped to the domain, whose length the volume form
+ * divides by.
  *  - mean:   (1/N_w) sum_a |f_a - f_exact(x_a)|, the particle mean;
  *  - volume: (1/(hi - lo)) sum_a |f_a - f_exact(x_a)| m_a / rho_a, the
  *    particles' estimate of (1/L) int |f - f_exact| dx, the figure grid

@@ -201,13 +201,19 @@ def build_regions(snap: Snapshot, waves: list[Wave], nband: float) -> list[Regio
 
 # ------------------------------------------------------------ statistics --
 
+def in_l1_window(snap: Snapshot) -> np.ndarray:
+    """The particles in the window of the L1 errors: x in [l1xmin, l1xmax]
+    as given (by default every particle; the core's l1.h)."""
+    lo = float(snap.params.get("l1xmin", -np.inf))
+    hi = float(snap.params.get("l1xmax", np.inf))
+    return (snap["x"] >= lo) & (snap["x"] <= hi)
+
+
 def region_stats(snap: Snapshot, regions: list[Region], v_star: float) -> list[dict[str, Any]]:
     """Per region: n, L1 contributions, relative velocity errors; over the
-    gas particles in the L1 window (attributes L1_xmin, L1_xmax), as the
-    stored L1 errors are."""
-    gas = gas_mask(snap)
-    if "L1_xmin" in snap.attrs:
-        gas &= (snap["x"] >= snap.attrs["L1_xmin"]) & (snap["x"] <= snap.attrs["L1_xmax"])
+    gas particles in the L1 window (parameters l1xmin, l1xmax; by default
+    all), as the stored L1 errors are."""
+    gas = gas_mask(snap) & in_l1_window(snap)
     x = snap["x"][gas]
     ngas = int(gas.sum())
     err = {q: snap[q][gas] - snap[f"exact_{q}"][gas] for q in QUANTITIES}
