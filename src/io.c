@@ -221,8 +221,9 @@ static const char *ascii_label(const struct output_field *f) {
   return strcmp(f->name, "exact_rho") == 0 ? "exact_dens" : f->name;
 }
 
-static int ascii_int(const struct output_field *f, int value) {
-  return strcmp(f->name, "type") == 0 ? value + 1 : value;
+/* What the ASCII layout adds to an integer field's values. */
+static int ascii_int_offset(const struct output_field *f) {
+  return strcmp(f->name, "type") == 0 ? 1 : 0;
 }
 
 int io_ascii_column(const char *name) {
@@ -250,13 +251,16 @@ int io_write_ascii(const char *path, const struct snapshot *s) {
   if (!f)
     return error_report("cannot create '%s': %s", path, strerror(errno));
   write_ascii_header(f, s);
+  int offset[NFIELDS]; /* once per file, not per particle */
+  for (int k = 0; k < NFIELDS; k++)
+    offset[k] = ascii_int_offset(&FIELDS[k]);
   for (int i = 0; i < s->p->n; i++) {
     for (int k = 0; k < NFIELDS; k++) {
       if (!field_present(&FIELDS[k], s))
         continue;
       const void *array = field_array(&FIELDS[k], s);
       if (FIELDS[k].source == FROM_PARTICLES_INT)
-        fprintf(f, " %d", ascii_int(&FIELDS[k], ((const int *)array)[i]));
+        fprintf(f, " %d", ((const int *)array)[i] + offset[k]);
       else
         fprintf(f, " % .17e", ((const double *)array)[i]);
     }

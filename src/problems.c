@@ -179,7 +179,7 @@ static int shock_setup(const struct params *par, struct particles *p) {
   return n;
 }
 
-static struct riemann_problem shock_riemann(const struct params *par) {
+struct riemann_problem problems_shock_riemann(const struct params *par) {
   struct riemann_problem rp;
   const int iso = par->eos == EOS_ISOTHERMAL;
   rp.left.rho = par->rhol;
@@ -198,7 +198,7 @@ static struct riemann_problem shock_riemann(const struct params *par) {
 static int shock_exact(const struct params *par, double t, const double *x,
                        int n, struct exact_fields *out, char *errbuf,
                        int errlen) {
-  const struct riemann_problem rp = shock_riemann(par);
+  const struct riemann_problem rp = problems_shock_riemann(par);
   struct riemann_solution sol;
   if (riemann_solve(&rp, &sol, errbuf, errlen) != 0)
     return -1;

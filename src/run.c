@@ -393,8 +393,9 @@ static int start(struct run_state *r) {
     return -1;
   printf(" set-up: problem %s, n = %d particles (nmax = %d%s)\n",
          r->prob->name, r->p.n, r->p.capacity, r->par->nmax ? "" : ", auto");
-  if (setup_warning(r->par))
-    fprintf(stderr, "sph1d: warning: %s\n", setup_warning(r->par));
+  const char *warning = setup_warning(r->par);
+  if (warning)
+    fprintf(stderr, "sph1d: warning: %s\n", warning);
   if (alloc_exact(r) != 0)
     return error_report("out of memory for the exact solution");
   if (derivs(r->par, r->prob, &r->p, FORCE_STORE_ALL) != 0)

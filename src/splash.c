@@ -11,19 +11,15 @@
 
 #include "sph/io.h"
 #include "sph/outdir.h"
+#include "sph/problems.h"
 
 #include <stdio.h>
 
-static double pressure(const struct params *par, double rho, double P) {
-  return par->eos == EOS_ISOTHERMAL ? par->cs * par->cs * rho : P;
-}
-
 static void write_shk(FILE *f, const void *data) {
-  const struct params *par = data;
-  fprintf(f, "%.17g %.17g\n", par->rhol, par->rhor);
-  fprintf(f, "%.17g %.17g\n", pressure(par, par->rhol, par->pl),
-          pressure(par, par->rhor, par->pr));
-  fprintf(f, "%.17g %.17g\n", par->vl, par->vr);
+  const struct riemann_problem rp = problems_shock_riemann(data);
+  fprintf(f, "%.17g %.17g\n", rp.left.rho, rp.right.rho);
+  fprintf(f, "%.17g %.17g\n", rp.left.P, rp.right.P);
+  fprintf(f, "%.17g %.17g\n", rp.left.v, rp.right.v);
 }
 
 static void write_defaults(FILE *f, const void *data) {

@@ -5,6 +5,7 @@
 
 #include "sph/params.h"
 #include "sph/particles.h"
+#include "sph/riemann.h"
 
 /* The exact solution sampled at n positions (arrays of length n). */
 struct exact_fields {
@@ -33,5 +34,9 @@ const struct problem *problems_get(int kind);
 /* Number of entries, and entry i (for tests and --help). */
 int problems_count(void);
 const struct problem *problems_entry(int i);
+
+/* A shock tube's Riemann problem: its two states (P = cs^2 rho when
+ * isothermal), gamma and the diaphragm x0. */
+struct riemann_problem problems_shock_riemann(const struct params *par);
 
 #endif

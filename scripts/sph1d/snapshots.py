@@ -103,16 +103,18 @@ class Snapshot:
 
         Only the attributes present are included; None when there is none.
         """
-        out = {q: float(self.attrs[f"L1_{q}"]) for q in L1_FIELDS if f"L1_{q}" in self.attrs}
-        return out or None
+        return self._l1_attrs("L1_")
 
     @property
     def L1vol(self) -> dict[str, float] | None:  # noqa: N802 - the core's name
         """The volume-weighted L1 errors ``{"rho": L1vol_rho, ...}``:
         sum |SPH - exact| m / rho over the window's length, the window
         being ``(attrs["L1_xmin"], attrs["L1_xmax"])`` like ``L1``'s."""
-        out = {q: float(self.attrs[f"L1vol_{q}"]) for q in L1_FIELDS
-               if f"L1vol_{q}" in self.attrs}
+        return self._l1_attrs("L1vol_")
+
+    def _l1_attrs(self, prefix: str) -> dict[str, float] | None:
+        """The attributes prefix + rho, v, P that are present, or None."""
+        out = {q: float(self.attrs[prefix + q]) for q in L1_FIELDS if prefix + q in self.attrs}
         return out or None
 
     def attr(self, name: str) -> Any:
