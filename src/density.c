@@ -752,6 +752,7 @@ KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
   blk.width = p->gather_width[b];
   const int len = blk.end - blk.start;
   const double sigma = kernel_info(p->kernel)->norm;
+#pragma omp simd
   for (int k = 0; k < len; k++) {
     blk.h[k] = p->h[blk.start + k];
     blk.lo[k] = 0.0;
@@ -759,6 +760,7 @@ KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
     blk.done[k] = 0.0;
   }
   for (int it = 0; it < NEWTON_MAX_ITER; it++) {
+#pragma omp simd
     for (int k = 0; k < len; k++)
       blk.hinv[k] = 1.0 / blk.h[k];
     blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.hinv,
