@@ -56,6 +56,7 @@ void avswitch_update(const struct params *par, struct particles *p,
   const double *restrict rho = p->rho, *restrict u = p->u, *restrict h = p->h;
   const double *restrict vsig_dt = p->vsig, *restrict divv = p->divv;
   const double *restrict divv0 = p->divv0;
+  const int *restrict type = p->type;
   double *restrict alpha = p->alpha;
   for (int from = start; from < end; from += CD10_CHUNK) {
     const int to = from + CD10_CHUNK < end ? from + CD10_CHUNK : end;
@@ -73,13 +74,23 @@ void avswitch_update(const struct params *par, struct particles *p,
           max_of(par->alpha * h2a / (vsig * vsig + h2a), par->alphamin);
       exponent[i - from] = -2.0 * par->avdecay * vsig * dt / support;
     }
+    /* the jumps, vectorised; the decays (an exp each) after, only in a
+     * chunk that has any: at loc, alpha stays (most of the gas, away
+     * from shocks) */
+    int decaying = 0;
+#pragma omp simd reduction(+ : decaying)
     for (int i = from; i < to; i++) {
-      if (p->type[i] != PARTICLE_GAS)
-        continue;
+      /* every operand loaded before the selects, each condition a
+       * double: an && of them becomes a masked load (slow on Zen) */
+      const double loc = alpha_loc[i - from], old = alpha[i];
+      const double gas = type[i] == PARTICLE_GAS ? 1.0 : 0.0;
+      const double up = old < loc ? gas : 0.0, down = old > loc ? gas : 0.0;
+      alpha[i] = up > 0.0 ? loc : old;
+      decaying += down > 0.0 ? 1 : 0;
+    }
+    for (int i = from; decaying > 0 && i < to; i++) {
       const double loc = alpha_loc[i - from];
-      if (alpha[i] < loc)
-        alpha[i] = loc;
-      else if (alpha[i] > loc) /* at loc it stays: no exp to call */
+      if (type[i] == PARTICLE_GAS && alpha[i] > loc)
         alpha[i] = loc + (alpha[i] - loc) * exp(exponent[i - from]);
     }
   }
