@@ -11,7 +11,9 @@
 # AB_N = 1e4 (default), 1e5 or 1e6 particles; AB_CALLS steps of each
 # revision timed, after AB_STEPS steps of set-up; AB_THREADS threads
 # (default 1) under OMP_WAIT_POLICY=AB_POLICY (default passive; "default"
-# leaves OMP_WAIT_POLICY unset: the runtime's own choice).
+# leaves OMP_WAIT_POLICY unset: the runtime's own choice). AB_WORDS: more
+# parameters for both sides, as on sph1d's command line (an option set of
+# make bench: AB_WORDS="gradh=1 hfac=1.0 alpha=0.8 alphau=0.5").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rev_a=${1:?usage: ab.sh REV_A [REV_B]}
@@ -71,6 +73,7 @@ done
 hdf5_libs=$(pkg-config --libs hdf5-serial 2>/dev/null || pkg-config --libs hdf5)
 "$cc" -fopenmp "$tmp/ab_main.o" "$tmp/A_side.o" "$tmp/B_side.o" -o "$tmp/ab" \
   $hdf5_libs $(gsl-config --libs) -lm
-echo "ab: A = $rev_a, B = $rev_b, N = ${AB_N:-1e4}, $threads thread(s), $policy"
+read -r -a words <<< "${AB_WORDS:-}"
+echo "ab: A = $rev_a, B = $rev_b, N = ${AB_N:-1e4}, $threads thread(s), $policy${AB_WORDS:+, $AB_WORDS}"
 if [ "$policy" = default ]; then unset OMP_WAIT_POLICY; else export OMP_WAIT_POLICY=$policy; fi
-OMP_NUM_THREADS=$threads "$tmp/ab" "$root/runs/sod.in" "$dx" "$nmax" "$calls" "$steps"
+OMP_NUM_THREADS=$threads "$tmp/ab" "$root/runs/sod.in" "$dx" "$nmax" "$calls" "$steps" "${words[@]}"

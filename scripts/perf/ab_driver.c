@@ -30,16 +30,23 @@ static double ab_now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* runs/sod.in with dxleft and nmax, set up, then steps steps of the
- * timestep the run would take. Exits on failure. */
+enum { AB_MAX_WORDS = 32 };
+
+/* runs/sod.in with dxleft and nmax, then the nextra words (key=value, as
+ * on sph1d's command line: the option sets of make bench), set up, then
+ * steps steps of the timestep the run would take. Exits on failure. */
 void *ab_setup(const char *sod, const char *dxleft, const char *nmax,
-               int steps) {
+               int steps, int nextra, char **extra) {
   struct ab_side *s = calloc(1, sizeof *s);
   char dx_word[80], nmax_word[80];
   snprintf(dx_word, sizeof dx_word, "dxleft=%s", dxleft);
   snprintf(nmax_word, sizeof nmax_word, "nmax=%s", nmax);
-  char *words[] = {dx_word, nmax_word};
-  if (!s || params_load(&s->par, sod, 2, words) != 0)
+  char *words[AB_MAX_WORDS + 2] = {dx_word, nmax_word};
+  if (nextra > AB_MAX_WORDS)
+    ab_fail("more than 32 words of AB_WORDS: the parameters");
+  for (int k = 0; k < nextra; k++)
+    words[2 + k] = extra[k];
+  if (!s || params_load(&s->par, sod, 2 + nextra, words) != 0)
     ab_fail("the parameters");
   s->prob = problems_get(s->par.problem);
   if (particles_alloc(&s->p, s->par.nmax) != 0 ||

@@ -3,10 +3,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-void *A_ab_setup(const char *, const char *, const char *, int);
+void *A_ab_setup(const char *, const char *, const char *, int, int, char **);
 double A_ab_step(void *);
 int A_ab_particles(void *);
-void *B_ab_setup(const char *, const char *, const char *, int);
+void *B_ab_setup(const char *, const char *, const char *, int, int, char **);
 double B_ab_step(void *);
 int B_ab_particles(void *);
 
@@ -16,8 +16,8 @@ static int by_value(const void *a, const void *b) {
 }
 
 int main(int argc, char **argv) {
-  if (argc != 6) {
-    fprintf(stderr, "usage: ab SOD_IN DXLEFT NMAX CALLS STEPS\n");
+  if (argc < 6) {
+    fprintf(stderr, "usage: ab SOD_IN DXLEFT NMAX CALLS STEPS [KEY=VALUE ...]\n");
     return 2;
   }
   const int calls = atoi(argv[4]), steps = atoi(argv[5]);
@@ -25,8 +25,9 @@ int main(int argc, char **argv) {
     fprintf(stderr, "ab: CALLS must be at least 4\n");
     return 2;
   }
-  void *a = A_ab_setup(argv[1], argv[2], argv[3], steps);
-  void *b = B_ab_setup(argv[1], argv[2], argv[3], steps);
+  /* the words after STEPS: the option set both sides run (AB_WORDS) */
+  void *a = A_ab_setup(argv[1], argv[2], argv[3], steps, argc - 6, argv + 6);
+  void *b = B_ab_setup(argv[1], argv[2], argv[3], steps, argc - 6, argv + 6);
   const double n = A_ab_particles(a);
   if (B_ab_particles(b) != A_ab_particles(a)) {
     fprintf(stderr, "ab: A set up %d particles and B %d: not the same run\n",
