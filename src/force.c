@@ -94,12 +94,38 @@ force_particle_of(const struct force_constants *c, const struct force_arrays *a,
  * with the spec's q, (1/rho_a + 1/rho_b) / 2 with the signal-velocity form
  * (whose Fbar has the 1/Omega factors, Price 2012, sec. 4). Zero beyond
  * both supports, like the other pair terms. */
+struct conduction_factors {
+  double rhoinv_ab, v_u; /* both the same from either side of the pair */
+};
+
+KERNEL_INLINE struct conduction_factors
+conduction_factors_from(const struct force_constants *c, double P_a,
+                        double P_b, double rho_a, double rho_b,
+                        double half_rhoinv_a, double half_rhoinv_b) {
+  struct conduction_factors f;
+  f.rhoinv_ab = c->vsig_form ? half_rhoinv_a + half_rhoinv_b
+                             : 2.0 / (rho_a + rho_b);
+  f.v_u = sqrt(fabs(P_a - P_b) * f.rhoinv_ab);
+  return f;
+}
+
+/* The pair's factors (zeros without the conductivity, c->conduction). */
+KERNEL_INLINE struct conduction_factors
+conduction_factors_of(const struct force_constants *c,
+                      const struct force_particle *i,
+                      const struct force_particle *j) {
+  const struct conduction_factors none = {0.0, 0.0};
+  return c->conduction ? conduction_factors_from(c, i->P, j->P, i->rho, j->rho,
+                                                 i->half_rhoinv, j->half_rhoinv)
+                       : none;
+}
+
 KERNEL_INLINE double conduction_pair(const struct force_constants *c,
                                      const struct force_particle *i,
                                      const struct force_particle *j,
-                                     double rhoinv_ab, double fbar) {
-  const double v_u = sqrt(fabs(i->P - j->P) * rhoinv_ab);
-  return j->m * c->alphau * v_u * (i->u - j->u) * rhoinv_ab * fbar;
+                                     struct conduction_factors f,
+                                     double fbar) {
+  return j->m * c->alphau * f.v_u * (i->u - j->u) * f.rhoinv_ab * fbar;
 }
 
 /* One pair's share of particle i's sums. */
@@ -167,7 +193,8 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
                                            const struct force_constants *c,
                                            const struct force_particle *i,
                                            const struct force_particle *j,
-                                           double rhat) {
+                                           double rhat,
+                                           struct conduction_factors cf) {
   const struct pair_geometry g = pair_geometry_of(df, i, j, rhat);
   const double mu = g.mu;
   const double vsig_i = i->alpha_cs - c->beta * mu; /* (9) */
@@ -178,8 +205,7 @@ KERNEL_INLINE struct pair_terms force_pair(kernel_slope df,
   const double force = j->m * (term_i * g.dwi + term_j * g.dwj);
   double dudt = j->m * term_i * g.vdotr * g.dwi; /* (10) */
   if (c->conduction)
-    dudt += conduction_pair(c, i, j, 2.0 / (i->rho + j->rho),
-                            0.5 * (g.dwi + g.dwj));
+    dudt += conduction_pair(c, i, j, cf, 0.5 * (g.dwi + g.dwj));
   return pair_terms_of(c, j, &g, force, dudt);
 }
 
@@ -202,7 +228,8 @@ KERNEL_INLINE struct pair_terms force_pair_vsig(kernel_slope df,
                                                 const struct force_constants *c,
                                                 const struct force_particle *i,
                                                 const struct force_particle *j,
-                                                double rhat) {
+                                                double rhat,
+                                                struct conduction_factors cf) {
   const struct pair_geometry g = pair_geometry_of(df, i, j, rhat);
   const double vsig = 0.5 * (i->cs + j->cs - c->beta * g.mu);
   const double alpha_ab = 0.5 * (i->alpha + j->alpha);
@@ -213,19 +240,28 @@ KERNEL_INLINE struct pair_terms force_pair_vsig(kernel_slope df,
       j->m * (i->Prho2 * g.dwi + j->Prho2 * g.dwj + Pi * fbar);
   double dudt = j->m * (i->Prho2 * g.dwi + 0.5 * Pi * fbar) * g.vdotr;
   if (c->conduction)
-    dudt += conduction_pair(c, i, j, rhoinv_ab, fbar);
+    dudt += conduction_pair(c, i, j, cf, fbar);
   return pair_terms_of(c, j, &g, force, dudt);
 }
 
 /* The pair terms of the form in use (c->vsig_form, a constant where the
- * loops are made). */
+ * loops are made), with the conductivity's factors of the pair (cf). */
+KERNEL_INLINE struct pair_terms
+force_pair_with(kernel_slope df, const struct force_constants *c,
+                const struct force_particle *i, const struct force_particle *j,
+                double rhat, struct conduction_factors cf) {
+  return c->vsig_form ? force_pair_vsig(df, c, i, j, rhat, cf)
+                      : force_pair(df, c, i, j, rhat, cf);
+}
+
+/* The same, the factors made here. */
 KERNEL_INLINE struct pair_terms force_pair_of(kernel_slope df,
                                               const struct force_constants *c,
                                               const struct force_particle *i,
                                               const struct force_particle *j,
                                               double rhat) {
-  return c->vsig_form ? force_pair_vsig(df, c, i, j, rhat)
-                      : force_pair(df, c, i, j, rhat);
+  const struct conduction_factors cf = conduction_factors_of(c, i, j);
+  return force_pair_with(df, c, i, j, rhat, cf);
 }
 
 /* sum += t: the sums add; mu keeps the most negative (the fastest
@@ -282,6 +318,11 @@ struct force_window {
   double half_rhoinv[FORCE_WINDOW];
   double alpha[FORCE_WINDOW], omega_inv[FORCE_WINDOW]; /* vsig form only */
   double u[FORCE_WINDOW], P[FORCE_WINDOW], rho[FORCE_WINDOW]; /* conduction */
+  /* the conductivity's factors of the pairs (first + s, first + s + d)
+   * for d = 1..K, at [d - 1][s]: each pair's once, not from each side */
+  struct {
+    double rhoinv_ab[FORCE_WINDOW], v_u[FORCE_WINDOW];
+  } pairs[FORCE_KMAX];
 };
 
 /* The window of one case of grad-h, of the equation of state and of
@@ -375,6 +416,39 @@ force_window_get(const struct force_constants *c, const struct force_arrays *a,
   return f;
 }
 
+/* The conductivity's factors of the window's pairs at offsets d = 1..K
+ * (K a constant), from its P, rho and 1 / (2 rho): half the square roots
+ * (and, with the spec's q, the divisions) of making them from each side. */
+KERNEL_INLINE void force_window_pairs_fill(const struct force_constants *c,
+                                           struct force_window *restrict w,
+                                           int len, int K) {
+  if (!c->conduction)
+    return;
+  for (int d = 1; d <= K; d++) {
+#pragma omp simd
+    for (int s = 0; s < len - d; s++) {
+      const struct conduction_factors f = conduction_factors_from(
+          c, w->P[s], w->P[s + d], w->rho[s], w->rho[s + d],
+          w->half_rhoinv[s], w->half_rhoinv[s + d]);
+      w->pairs[d - 1].rhoinv_ab[s] = f.rhoinv_ab;
+      w->pairs[d - 1].v_u[s] = f.v_u;
+    }
+  }
+}
+
+/* The factors of the pair (i, i + k), k != 0, from the window. */
+KERNEL_INLINE struct conduction_factors
+force_window_conduction(const struct force_constants *c,
+                        const struct force_window *w, int i, int k) {
+  const struct conduction_factors none = {0.0, 0.0};
+  if (!c->conduction)
+    return none;
+  const int d = k < 0 ? -k : k, s = (k < 0 ? i + k : i) - w->first;
+  const struct conduction_factors f = {w->pairs[d - 1].rhoinv_ab[s],
+                                       w->pairs[d - 1].v_u[s]};
+  return f;
+}
+
 /* Sets the sums of block particles [from, to), whose stencils lie inside
  * the window: one loop vectorised across particles, the pairs (i, i + k)
  * for k = -K..K in order of increasing k (with K a constant, the stencil
@@ -405,13 +479,15 @@ KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
         continue;
       const struct force_particle pj = force_window_get(c, arrays, w, i + k);
       const double rhat = k < 0 ? 1.0 : -1.0; /* i + k lies to the left */
+      const struct conduction_factors cf = force_window_conduction(c, w, i, k);
       if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
-        const struct pair_terms t = force_pair_of(df_far, c, &pi, &pj, rhat);
+        const struct pair_terms t =
+            force_pair_with(df_far, c, &pi, &pj, rhat, cf);
         q_far = t.qi < q_far ? t.qi : q_far; /* each: a NaN passes over */
         q_far = t.qj < q_far ? t.qj : q_far;
         pair_terms_add(&sum, &t);
       } else {
-        const struct pair_terms t = force_pair_of(df, c, &pi, &pj, rhat);
+        const struct pair_terms t = force_pair_with(df, c, &pi, &pj, rhat, cf);
         pair_terms_add(&sum, &t);
       }
     }
@@ -473,6 +549,7 @@ KERNEL_INLINE void force_window_pairs(kernel_slope df, kernel_slope df_far,
   const struct force_arrays arrays = force_arrays_of(p);
   struct force_window w;
   force_window_fill(c, &arrays, from - K, to - from + 2 * K, &w);
+  force_window_pairs_fill(c, &w, to - from + 2 * K, K);
   if (df_far == df) {
     (void)force_interior(df, df, c, &arrays, &w, blk, from, to, K);
     return;
