@@ -686,6 +686,18 @@ static int gradh_newton(const struct params *par, const struct particles *p,
   double *restrict h = blk->h, *restrict lo = blk->lo, *restrict hi = blk->hi;
   double *restrict done = blk->done;
   const double *restrict rho = blk->rho, *restrict drho_dh = blk->drho_dh;
+  /* the state before the step, read from copies: a select between an
+   * array's old value and a new one, stored back to it, becomes a masked
+   * store (vmaskmovpd, slow on Zen) */
+  double h0[STENCIL_BLOCK], lo0[STENCIL_BLOCK], hi0[STENCIL_BLOCK];
+  double done0[STENCIL_BLOCK];
+#pragma omp simd
+  for (int k = 0; k < len; k++) {
+    h0[k] = h[k];
+    lo0[k] = lo[k];
+    hi0[k] = hi[k];
+    done0[k] = done[k];
+  }
   double all_done = 1.0;
   /* Every operand is loaded before the selects, and every condition is a
    * select of doubles: an && of comparisons (bytes) keeps gcc from
@@ -693,8 +705,8 @@ static int gradh_newton(const struct params *par, const struct particles *p,
    * (vmaskmovpd), slow on AMD's Zen. */
 #pragma omp simd reduction(min : all_done)
   for (int k = 0; k < len; k++) {
-    const double hk = h[k], lo_old = lo[k], hi_old = hi[k];
-    const double done_old = done[k];
+    const double hk = h0[k], lo_old = lo0[k], hi_old = hi0[k];
+    const double done_old = done0[k];
     const double target = m[k] * hfac; /* rho h at the root */
     const double fk = rho[k] - target / hk;
     const double dfk = drho_dh[k] + target / (hk * hk);
