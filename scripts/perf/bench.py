@@ -180,6 +180,18 @@ def run_probe(probe: Probe, program: Path) -> float:
                            f"{done.stdout!r}") from e
 
 
+def scheme_pair(n: int, outdir: Path, scheme: Scheme, scheme_first: int) -> tuple[dict, dict]:
+    """A 1-thread run of the scheme and one of the spec path right beside
+    it, in the order given: (the scheme's, the spec path's)."""
+    def run(words: tuple[str, ...]) -> dict:
+        return run_once(n, 1, steps_for(n), outdir, "default", words=words)
+    if scheme_first:
+        ran = run(scheme.words)
+        return ran, run(())
+    spec = run(())
+    return run(scheme.words), spec
+
+
 def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
             probes: dict[Probe, Path], schemes: list[Scheme],
             scheme_rounds: int) -> tuple[list[dict], list[dict], dict, list[dict]]:
@@ -189,10 +201,12 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
     not on all the runs of one. Returns the summaries (per size, 1 thread
     first) and per size and policy the speed-up of each 2-thread run
     against the 1-thread run of its round, and each probe's readings at
-    the start of each round. In the first scheme_rounds rounds, each
-    scheme's 1-thread run follows the spec path's at the sizes of
-    SCHEME_SIZES; the last list holds their times and their ratios to the
-    spec path's run of the same round."""
+    the start of each round. In the first scheme_rounds rounds, at the
+    sizes of SCHEME_SIZES, each scheme's 1-thread run has a spec-path run
+    of its own right beside it (the spec path first in even rounds, the
+    scheme first in odd ones: the host's drift over the seconds of the
+    other schemes' runs, and its trend within a pair, both left out); the
+    last list holds the schemes' times and their ratios to those runs."""
     runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
     timed = [n for n in sizes if any(abs(n - m) <= 0.1 * m for m in SCHEME_SIZES)]
     scheme_runs = {(s.key, n): [] for s in schemes for n in timed}
@@ -203,9 +217,7 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
         for n in sizes:
             runs[n]["one"].append(run_once(n, 1, steps_for(n), outdir, "default"))
             for scheme in schemes if k < scheme_rounds and n in timed else ():
-                scheme_runs[(scheme.key, n)].append(
-                    (run_once(n, 1, steps_for(n), outdir, "default", words=scheme.words),
-                     runs[n]["one"][-1]))
+                scheme_runs[(scheme.key, n)].append(scheme_pair(n, outdir, scheme, k % 2))
             for policy in policies:
                 runs[n][policy].append(run_once(n, 2, steps_for(n), outdir, policy))
         print(f"round {k + 1} of {repeats} done", flush=True)
@@ -462,7 +474,7 @@ def main(argv: list[str] | None = None) -> int:
                         choices=[s.key for s in SCHEMES],
                         help="option sets timed beside the spec path at N = 1e5, 1e6 "
                              "(none: give --schemes alone)")
-    parser.add_argument("--scheme-rounds", type=int, default=3,
+    parser.add_argument("--scheme-rounds", type=int, default=5,
                         help="the rounds (the first ones) that time the schemes")
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
     args = parser.parse_args(argv)
