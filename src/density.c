@@ -593,6 +593,7 @@ static int solve_h(const struct params *par, struct particles *p, int i,
  * 1/h, its bracket [lo, hi] of the root, and 1 once it has converged. */
 struct gradh_block {
   int start, end, width;
+  int far; /* p->density_far: try the far form (gradh_interior_of) */
   double h[STENCIL_BLOCK], hinv[STENCIL_BLOCK];
   double lo[STENCIL_BLOCK], hi[STENCIL_BLOCK];
   double rho[STENCIL_BLOCK], drho_dh[STENCIL_BLOCK];
@@ -601,30 +602,67 @@ struct gradh_block {
 
 /* The sums of density_and_derivative for the trial h of particles [from,
  * to), whose stencils of width K lie inside [0, n): one loop across the
- * particles, the stencil unrolled for a constant K. */
-KERNEL_INLINE void gradh_interior(kernel_shape f, kernel_shape df,
-                                  double sigma, const struct particles *p,
-                                  struct gradh_block *blk, int from, int to,
-                                  int K) {
+ * particles, the stencil unrolled for a constant K. The self term (k = 0:
+ * r = q = 0, and f'(0) = 0 for every kernel) is m_i W(0) in both sums,
+ * as the general term gives it for the finite h > 0 the solver keeps.
+ * f_far and df_far are used at the offsets |k| >= STENCIL_FAR_OFFSET: the
+ * sums are those of f and df if every q there is at least 1 (kernel.h).
+ * Returns the least of those q (HUGE_VAL if none; a NaN q passes over). */
+KERNEL_INLINE double gradh_interior(kernel_shape f, kernel_shape df,
+                                    kernel_shape f_far, kernel_shape df_far,
+                                    double sigma, const struct particles *p,
+                                    struct gradh_block *blk, int from, int to,
+                                    int K) {
   const double *restrict x = p->x, *restrict m = p->m;
   const double *restrict hinv = blk->hinv;
   double *restrict rho = blk->rho, *restrict drho_dh = blk->drho_dh;
   const int s = blk->start;
-#pragma omp simd
+  double q_far = HUGE_VAL;
+#pragma omp simd reduction(min : q_far)
   for (int i = from; i < to; i++) {
     const double hi = hinv[i - s], norm = sigma * hi;
     double d_rho = 0.0, d_drho = 0.0;
 #pragma GCC unroll 16
     for (int k = -K; k <= K; k++) {
+      if (k == 0) {
+        const double w = norm * f(0.0);
+        d_rho += m[i] * w;
+        d_drho -= m[i] * w * hi;
+        continue;
+      }
       const double r = fabs(x[i] - x[i + k]);
       const double q = r * hi;
-      const double w = norm * f(q), dw = norm * hi * df(q);
+      const int far = k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET;
+      if (far)
+        q_far = q < q_far ? q : q_far;
+      const double w = norm * (far ? f_far(q) : f(q));
+      const double dw = norm * hi * (far ? df_far(q) : df(q));
       d_rho += m[i + k] * w;
       d_drho -= m[i + k] * (w + r * dw) * hi;
     }
     rho[i - s] = d_rho;
     drho_dh[i - s] = d_drho;
   }
+  return q_far;
+}
+
+/* The interior sums with the far form where the block's last sums found
+ * q >= 1 at the far offsets and these do too; else (done again) with f
+ * and df at every offset, as density_interior_of. */
+KERNEL_INLINE void gradh_interior_of(kernel_shape f, kernel_shape df,
+                                     kernel_shape f_far, kernel_shape df_far,
+                                     double sigma, const struct particles *p,
+                                     struct gradh_block *blk, int from,
+                                     int to, int K) {
+  if (f_far == f) {
+    (void)gradh_interior(f, df, f, df, sigma, p, blk, from, to, K);
+    return;
+  }
+  if (blk->far && gradh_interior(f, df, f_far, df_far, sigma, p, blk, from,
+                                 to, K) >= 1.0)
+    return;
+  blk->far =
+      gradh_interior(f, df, f, df, sigma, p, blk, from, to, K) >= 1.0;
 }
 
 /* The same for particles [lo, hi) one by one, each over its own
@@ -653,8 +691,9 @@ KERNEL_INLINE void gradh_cut(kernel_shape f, kernel_shape df, double sigma,
   }
 }
 
-KERNEL_INLINE void gradh_sums(kernel_shape f, kernel_shape df, double sigma,
-                              const struct particles *p,
+KERNEL_INLINE void gradh_sums(kernel_shape f, kernel_shape df,
+                              kernel_shape f_far, kernel_shape df_far,
+                              double sigma, const struct particles *p,
                               struct gradh_block *blk) {
   const int s = blk->start, e = blk->end, n = p->n, K = blk->width;
   const int from = s > K ? s : K, to = e < n - K ? e : n - K;
@@ -665,12 +704,24 @@ KERNEL_INLINE void gradh_sums(kernel_shape f, kernel_shape df, double sigma,
   gradh_cut(f, df, sigma, p, blk, s, from, K);
   gradh_cut(f, df, sigma, p, blk, to, e, K);
   switch (K) {
-  case 1: gradh_interior(f, df, sigma, p, blk, from, to, 1); break;
-  case 2: gradh_interior(f, df, sigma, p, blk, from, to, 2); break;
-  case 3: gradh_interior(f, df, sigma, p, blk, from, to, 3); break;
-  case 4: gradh_interior(f, df, sigma, p, blk, from, to, 4); break;
-  case 5: gradh_interior(f, df, sigma, p, blk, from, to, 5); break;
-  case 6: gradh_interior(f, df, sigma, p, blk, from, to, 6); break;
+  case 1:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 1);
+    break;
+  case 2:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 2);
+    break;
+  case 3:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 3);
+    break;
+  case 4:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 4);
+    break;
+  case 5:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 5);
+    break;
+  case 6:
+    gradh_interior_of(f, df, f_far, df_far, sigma, p, blk, from, to, 6);
+    break;
   default: gradh_cut(f, df, sigma, p, blk, from, to, K);
   }
 }
@@ -749,6 +800,7 @@ static void gradh_block_store(struct particles *p,
     omega_out[k] = 1.0 + h[k] * drho_dh[k] / rho[k];
   }
   p->gather_width[b] = blk->width;
+  p->density_far[b] = blk->far;
 }
 
 /* Block b solved: returns the index of its first particle that did not
@@ -756,12 +808,14 @@ static void gradh_block_store(struct particles *p,
  * that did converge then have their h, rho and Omega (as solve_h), the
  * others the h they had. */
 KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
+                                    kernel_shape f_far, kernel_shape df_far,
                                     const struct params *par,
                                     struct particles *p, int b) {
   struct gradh_block blk;
   blk.start = b * STENCIL_BLOCK;
   blk.end = stencil_block_stop(p->n, b);
   blk.width = p->gather_width[b];
+  blk.far = p->density_far[b];
   const int len = blk.end - blk.start;
   const double sigma = kernel_info(p->kernel)->norm;
 #pragma omp simd
@@ -777,12 +831,13 @@ KERNEL_INLINE int gradh_block_solve(kernel_shape f, kernel_shape df,
       blk.hinv[k] = 1.0 / blk.h[k];
     blk.width = stencil_half_width(p->x, p->n, blk.start, blk.end, blk.hinv,
                                    p->support, blk.width);
-    gradh_sums(f, df, sigma, p, &blk);
+    gradh_sums(f, df, f_far, df_far, sigma, p, &blk);
     if (gradh_newton(par, p, &blk)) {
       gradh_block_store(p, &blk, b);
       return p->n;
     }
   }
+  p->density_far[b] = blk.far;
   int first_failed = p->n;
   for (int k = len - 1; k >= 0; k--) {
     const int i = blk.start + k;
@@ -804,13 +859,19 @@ static int gradh_block_of_kernel(const struct params *par, struct particles *p,
                                  int b) {
   switch (p->kernel) {
   case KERNEL_QUINTIC:
-    return gradh_block_solve(kernel_quintic_f, kernel_quintic_df, par, p, b);
+    return gradh_block_solve(kernel_quintic_f, kernel_quintic_df,
+                             kernel_quintic_f_far, kernel_quintic_df_far, par,
+                             p, b);
   case KERNEL_WENDLAND_C2:
-    return gradh_block_solve(kernel_wc2_f, kernel_wc2_df, par, p, b);
+    return gradh_block_solve(kernel_wc2_f, kernel_wc2_df, kernel_wc2_f,
+                             kernel_wc2_df, par, p, b);
   case KERNEL_WENDLAND_C4:
-    return gradh_block_solve(kernel_wc4_f, kernel_wc4_df, par, p, b);
+    return gradh_block_solve(kernel_wc4_f, kernel_wc4_df, kernel_wc4_f,
+                             kernel_wc4_df, par, p, b);
   default:
-    return gradh_block_solve(kernel_cubic_f, kernel_cubic_df, par, p, b);
+    return gradh_block_solve(kernel_cubic_f, kernel_cubic_df,
+                             kernel_cubic_f_far, kernel_cubic_df_far, par, p,
+                             b);
   }
 }
 
