@@ -40,7 +40,8 @@ import re
 import statistics
 import subprocess
 import sys
-from dataclasses import dataclass
+from collections import defaultdict
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -105,7 +106,8 @@ SCHEMES = (
     Scheme("wendlandc2", ("kernel=wendlandc2",), 1.5),
     Scheme("quintic_gradh", ("gradh=1", "kernel=quintic", "hfac=0"), 2.0),
 )
-SCHEME_SIZES = (1e5, 1e6)
+SCHEME_SIZES = (1e5, 1e6)  # each scheme's time over the spec path's, 1 and 2 threads
+SCHEME_SCALING_SIZES = (1e4, 1e7)  # its O(N) and memory, 1 thread
 
 
 def summarise(n_runs: list[dict], threads: int, steps: int, policy: str) -> dict:
@@ -192,9 +194,75 @@ def scheme_pair(n: int, outdir: Path, scheme: Scheme, scheme_first: int) -> tupl
     return run(scheme.words), spec
 
 
+def near_one_of(n: int, sizes: tuple[float, ...]) -> bool:
+    return any(abs(n - m) <= 0.1 * m for m in sizes)
+
+
+@dataclass
+class SchemeRuns:
+    """The option sets' runs of the scheme rounds, by (key, n): each
+    1-thread run with the spec-path run beside it (pairs), the 2-thread
+    runs right after it, by (key, n, policy) (two), and the 1-thread runs
+    at SCHEME_SCALING_SIZES (scaling)."""
+    pairs: dict = field(default_factory=lambda: defaultdict(list))
+    two: dict = field(default_factory=lambda: defaultdict(list))
+    scaling: dict = field(default_factory=lambda: defaultdict(list))
+
+
+def run_schemes(n: int, round_index: int, outdir: Path, schemes: list[Scheme],
+                policies: list[str], got: SchemeRuns) -> None:
+    """One round's runs of every scheme at size n (none at other sizes)."""
+    for scheme in schemes:
+        if near_one_of(n, SCHEME_SIZES):
+            got.pairs[(scheme.key, n)].append(
+                scheme_pair(n, outdir, scheme, round_index % 2))
+            for policy in policies:
+                got.two[(scheme.key, n, policy)].append(
+                    run_once(n, 2, steps_for(n), outdir, policy, words=scheme.words))
+        if near_one_of(n, SCHEME_SCALING_SIZES):
+            got.scaling[(scheme.key, n)].append(
+                run_once(n, 1, steps_for(n), outdir, "default", words=scheme.words))
+
+
+def ratios_of(over: list[dict], under: list[dict]) -> list[float]:
+    return [a["ns_per_particle_step"] / b["ns_per_particle_step"]
+            for a, b in zip(over, under)]
+
+
+def scheme_rows_of(schemes: list[Scheme], policies: list[str],
+                   got: SchemeRuns) -> tuple[list[dict], list[dict]]:
+    """Per scheme and size of SCHEME_SIZES: its time, the median of its
+    rounds' ratios to the spec path's run beside it, and its 2-thread
+    speed-ups (the median of the ratios of its 1-thread run to the
+    2-thread run right after); and per scheme and size of
+    SCHEME_SCALING_SIZES its time and peak memory."""
+    rows, scaling = [], []
+    for scheme in schemes:
+        for (key, n), pairs in got.pairs.items():
+            if key != scheme.key:
+                continue
+            ones = [a for a, _ in pairs]
+            over = ratios_of(ones, [b for _, b in pairs])
+            ns = [a["ns_per_particle_step"] for a in ones]
+            speedups = []
+            for policy in policies:
+                pair_ratios = ratios_of(ones, got.two[(key, n, policy)])
+                speedups.append({"policy": policy, "pairs": pair_ratios,
+                                 "median_of_pairs": statistics.median(pair_ratios)})
+            rows.append({"scheme": key, "words": list(scheme.words),
+                         "limit": scheme.limit, "n": ones[0]["n"],
+                         "ns_per_particle_step": statistics.median(ns), "ns_all": ns,
+                         "over_spec": statistics.median(over), "over_spec_all": over,
+                         "speedups": speedups})
+        for (key, n), ran in got.scaling.items():
+            if key == scheme.key:
+                scaling.append({"scheme": key, **summarise(ran, 1, steps_for(n), "default")})
+    return rows, scaling
+
+
 def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
             probes: dict[Probe, Path], schemes: list[Scheme],
-            scheme_rounds: int) -> tuple[list[dict], list[dict], dict, list[dict]]:
+            scheme_rounds: int) -> tuple[list[dict], list[dict], dict, list[dict], list[dict]]:
     """repeats rounds, each over every size in turn: a 1-thread run, then a
     2-thread run under each policy. A slow spell of the machine (they last
     seconds to minutes here) then falls on a few rounds of every size,
@@ -205,21 +273,21 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
     sizes of SCHEME_SIZES, each scheme's 1-thread run has a spec-path run
     of its own right beside it (the spec path first in even rounds, the
     scheme first in odd ones: the host's drift over the seconds of the
-    other schemes' runs, and its trend within a pair, both left out); the
-    last list holds the schemes' times and their ratios to those runs."""
+    other schemes' runs, and its trend within a pair, both left out) and
+    a 2-thread run under each policy right after; at SCHEME_SCALING_SIZES
+    it runs on 1 thread. The last two lists are scheme_rows_of's."""
     runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
-    timed = [n for n in sizes if any(abs(n - m) <= 0.1 * m for m in SCHEME_SIZES)]
-    scheme_runs = {(s.key, n): [] for s in schemes for n in timed}
+    got = SchemeRuns()
     readings = {probe: [] for probe in probes}
     for k in range(repeats):
         for probe, program in probes.items():
             readings[probe].append(run_probe(probe, program))
         for n in sizes:
             runs[n]["one"].append(run_once(n, 1, steps_for(n), outdir, "default"))
-            for scheme in schemes if k < scheme_rounds and n in timed else ():
-                scheme_runs[(scheme.key, n)].append(scheme_pair(n, outdir, scheme, k % 2))
             for policy in policies:
                 runs[n][policy].append(run_once(n, 2, steps_for(n), outdir, policy))
+            if k < scheme_rounds:
+                run_schemes(n, k, outdir, schemes, policies, got)
         print(f"round {k + 1} of {repeats} done", flush=True)
     summaries, speedups = [], []
     for n in sizes:
@@ -228,21 +296,11 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
         for policy in policies:
             two = runs[n][policy]
             summaries.append(summarise(two, 2, steps_for(n), policy))
-            ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"]
-                      for a, b in zip(one, two)]
+            ratios = ratios_of(one, two)
             speedups.append({"n": one[0]["n"], "policy": policy,
                              "median_of_pairs": statistics.median(ratios), "pairs": ratios})
-    scheme_rows = []
-    for scheme in schemes:
-        for n in timed:
-            pairs = scheme_runs[(scheme.key, n)]
-            ratios = [a["ns_per_particle_step"] / b["ns_per_particle_step"] for a, b in pairs]
-            ns = [a["ns_per_particle_step"] for a, _ in pairs]
-            scheme_rows.append({"scheme": scheme.key, "words": list(scheme.words),
-                                "limit": scheme.limit, "n": pairs[0][0]["n"],
-                                "ns_per_particle_step": statistics.median(ns), "ns_all": ns,
-                                "over_spec": statistics.median(ratios), "over_spec_all": ratios})
-    return summaries, speedups, readings, scheme_rows
+    scheme_rows, scheme_scaling = scheme_rows_of(schemes, policies, got)
+    return summaries, speedups, readings, scheme_rows, scheme_scaling
 
 
 def snapshot_cost(n: int, repeats: int, outdir: Path) -> dict:
@@ -315,6 +373,36 @@ class Target:
     digits: int  # of the printed figures (a figure that misses is also marked)
 
 
+def scheme_speedups(summary: dict) -> list[tuple[str, float]]:
+    """Every scheme's 2-thread speed-ups, as the spec path's (N >= 1e5)."""
+    return [(f"{r['scheme']} {power_of_ten(r['n'])} {s['policy']}", s["median_of_pairs"])
+            for r in summary.get("schemes", []) for s in r.get("speedups", [])
+            if r["n"] >= 0.9e5]
+
+
+def scheme_sizes(summary: dict) -> dict[str, list[dict]]:
+    rows = summary.get("scheme_scaling", [])
+    return {key: [r for r in rows if r["scheme"] == key]
+            for key in dict.fromkeys(r["scheme"] for r in rows)}
+
+
+def scheme_order_n(summary: dict) -> list[tuple[str, float]]:
+    """Every scheme's 1-thread time at 1e7 over its time at 1e4."""
+    figures = []
+    for key, rows in scheme_sizes(summary).items():
+        small, large = at_size(rows, 1e4), at_size(rows, 1e7)
+        if small and large:
+            figures.append((key, large[0]["ns_per_particle_step"]
+                            / small[0]["ns_per_particle_step"]))
+    return figures
+
+
+def scheme_memory(summary: dict) -> list[tuple[str, float]]:
+    """Every scheme's peak bytes per particle at 1e7."""
+    return [(key, max(r["peak_bytes_per_particle"] for r in at_size(rows, 1e7)))
+            for key, rows in scheme_sizes(summary).items() if at_size(rows, 1e7)]
+
+
 def scheme_ratios(key: str) -> Callable[[dict], list[tuple[str, float]]]:
     """The figures of a scheme's target: its time over the spec path's
     (median of the rounds' ratios) at each size it was timed at."""
@@ -335,6 +423,12 @@ TARGETS = (
            memory_at_1e7, operator.le, 200.0, 0),
     Target("a snapshot of 1e6 particles: less time than 5 steps",
            snapshot_over_steps, operator.lt, 1.0, 3),
+    Target("every option set, 2 threads at N >= 1e5: at least 1.8 times as fast as 1 "
+           "(median of the rounds' ratios)", scheme_speedups, operator.ge, 1.8, 4),
+    Target("every option set, O(N): 1 thread at N = 1e7 at most 1.5 times its time "
+           "at 1e4", scheme_order_n, operator.le, 1.5, 3),
+    Target("every option set, peak memory at N = 1e7: at most 200 bytes per particle",
+           scheme_memory, operator.le, 200.0, 0),
 ) + tuple(
     Target(f"{' '.join(s.words)}: at most {s.limit:g} times the spec path's time "
            "(1 thread, median of the rounds' ratios)", scheme_ratios(s.key), operator.le,
@@ -493,7 +587,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(f"{probe.option} {program}: not an executable file")
         probes[probe] = program
     schemes = [s for s in SCHEMES if s.key in args.schemes]
-    results, speedups, readings, scheme_rows = measure(
+    results, speedups, readings, scheme_rows, scheme_scaling = measure(
         sizes, args.repeats, scratch, policies, probes, schemes,
         min(args.scheme_rounds, args.repeats))
     for r in results:
@@ -508,8 +602,15 @@ def main(argv: list[str] | None = None) -> int:
         print(f"N = {r['n']:>9d}, 1 thread, {' '.join(r['words'])}: "
               f"{r['ns_per_particle_step']:.1f} ns/particle/step, {r['over_spec']:.3f} times "
               f"the spec path (rounds: {', '.join(f'{x:.3f}' for x in r['over_spec_all'])})")
+        for sp in r["speedups"]:
+            print(f"    2 threads, {sp['policy']} wait policy: speed-up "
+                  f"{sp['median_of_pairs']:.2f} (rounds: "
+                  f"{', '.join(f'{x:.2f}' for x in sp['pairs'])})")
+    for r in scheme_scaling:
+        print(f"N = {r['n']:>9d}, 1 thread, {r['scheme']}: {r['ns_per_particle_step']:.1f} "
+              f"ns/particle/step, {r['peak_bytes_per_particle']:.0f} bytes/particle")
     summary = {"policies": policies, "results": results, "speedups": speedups,
-               "schemes": scheme_rows,
+               "schemes": scheme_rows, "scheme_scaling": scheme_scaling,
                "snapshot_1e6": write,
                **{probe.key: readings.get(probe, []) for probe in PROBES},
                "cpu": _cpu_model(), "version": subprocess.run(

@@ -17,7 +17,9 @@ def summary(one=(30.0, 29.0, 29.5, 31.0, 33.0), speedup=1.9, peak=157.0,
             snapshot=0.6, sizes=SIZES, over_spec=1.2) -> dict:
     """A bench.json summary: the 1-thread times of each size (ns), the
     same speed-up for every size and policy, peak bytes per particle, and
-    every scheme at over_spec times the spec path at 1e5 and 1e6."""
+    every scheme at over_spec times the spec path at 1e5 and 1e6 (with
+    the spec path's speed-up), its times at 1e4 and 1e7 those of the spec
+    path and its peak memory the same."""
     results, speedups = [], []
     for n, ns in zip(sizes, one):
         results.append({"n": n, "threads": 1, "policy": "default",
@@ -27,10 +29,16 @@ def summary(one=(30.0, 29.0, 29.5, 31.0, 33.0), speedup=1.9, peak=157.0,
                             "ns_per_particle_step": ns / speedup,
                             "peak_bytes_per_particle": peak})
             speedups.append({"n": n, "policy": policy, "median_of_pairs": speedup})
-    schemes = [{"scheme": sc.key, "n": n, "over_spec": over_spec, "limit": sc.limit}
+    schemes = [{"scheme": sc.key, "n": n, "over_spec": over_spec, "limit": sc.limit,
+                "speedups": [{"policy": policy, "median_of_pairs": speedup}
+                             for policy in ("default", "passive")]}
                for sc in bench.SCHEMES for n in sizes if n in (99999, 999999)]
+    scaling = [{"scheme": sc.key, "n": n, "ns_per_particle_step": ns,
+                "peak_bytes_per_particle": peak}
+               for sc in bench.SCHEMES for n, ns in zip(sizes, one) if n in (9999, 9999999)]
     return {"results": results, "speedups": speedups,
-            "snapshot_1e6": {"ratio": snapshot}, "schemes": schemes}
+            "snapshot_1e6": {"ratio": snapshot}, "schemes": schemes,
+            "scheme_scaling": scaling}
 
 
 def met(verdicts: list[dict]) -> list:
@@ -43,7 +51,7 @@ def test_every_target_met():
 
 def test_a_speedup_just_under_the_target_misses_and_prints_as_such():
     verdicts = bench.judge(summary(speedup=1.7990))
-    assert met(verdicts)[:5] == [True, False, True, True, True]
+    assert met(verdicts)[:8] == [True, False, True, True, True, False, True, True]
     speedups = verdicts[1]["figures"]
     assert [f["label"] for f in speedups] == [
         "1e5 default", "1e5 passive", "1e6 default", "1e6 passive",
@@ -75,7 +83,27 @@ def test_order_n_is_the_time_at_1e7_over_that_at_1e4():
 
 @pytest.mark.parametrize("peak, passes", [(200.0, True), (201.0, False)])
 def test_memory_limit(peak, passes):
-    assert bench.judge(summary(peak=peak))[3]["met"] is passes
+    verdicts = bench.judge(summary(peak=peak))
+    assert verdicts[3]["met"] is passes
+    assert verdicts[7]["met"] is passes  # every option set's
+
+
+def test_every_option_set_has_its_own_speedups_order_n_and_memory():
+    verdicts = bench.judge(summary(one=(30.0, 20.0, 25.0, 30.0, 30.2)))
+    speedups, order_n, memory = verdicts[5:8]
+    assert [f["label"] for f in speedups["figures"]][:4] == [
+        "gradh 1e5 default", "gradh 1e5 passive", "gradh 1e6 default", "gradh 1e6 passive"]
+    assert len(speedups["figures"]) == 4 * len(bench.SCHEMES)
+    assert [f["label"] for f in order_n["figures"]] == [sc.key for sc in bench.SCHEMES]
+    assert order_n["figures"][0]["value"] == pytest.approx(30.2 / 20.0)
+    assert order_n["met"] is False and memory["met"] is True
+
+
+def test_one_option_set_over_its_memory_fails_the_target():
+    s = summary()
+    s["scheme_scaling"][-1]["peak_bytes_per_particle"] = 250.0  # the last scheme at 1e7
+    verdict = bench.judge(s)[7]
+    assert [f["passes"] for f in verdict["figures"]] == [True] * (len(bench.SCHEMES) - 1) + [False]
 
 
 @pytest.mark.parametrize("ratio, passes", [(0.99, True), (1.0, False)])
@@ -86,7 +114,7 @@ def test_a_snapshot_must_take_less_than_five_steps(ratio, passes):
 def test_sizes_left_out_are_not_measured():
     verdicts = bench.judge(summary(sizes=(999, 9999)))
     assert met(verdicts)[:5] == [None, None, None, None, True]
-    assert all(m is None for m in met(verdicts)[5:])  # the schemes: 1e5, 1e6
+    assert all(m is None for m in met(verdicts)[5:])  # the schemes: 1e5, 1e6, 1e7
     assert bench.verdict_lines(verdicts)[1].split()[:2] == ["not", "measured"]
 
 
