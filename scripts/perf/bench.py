@@ -501,11 +501,11 @@ def plot(results: list[dict], out: Path, machine: str, readings: dict,
     ax.yaxis.set_minor_formatter(plain)
     ax.set_xlabel("number of particles N")
     ax.set_ylabel("ns per particle per step (median)")
+    probes = "; ".join(probe.title.format(median=statistics.median(values))
+                       for probe, values in readings.items())
     ax.set_title("sph1d: cost of a full step, Sod shock tube\n"
                  f"{machine}, {os.cpu_count()} CPUs; medians of "
-                 f"{len(results[0]['ns_all'])} rounds"
-                 + "".join(f"; {probe.title.format(median=statistics.median(values))}"
-                           for probe, values in readings.items()),
+                 f"{len(results[0]['ns_all'])} rounds" + (f"\n{probes}" if probes else ""),
                  fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
@@ -529,7 +529,8 @@ def plot_schemes(ax, schemes: list[dict]) -> None:
     ax.set_xticks(range(len(keys)))
     ax.set_xticklabels(keys, rotation=35, ha="right", fontsize=8)
     ax.set_ylabel("time per particle and step / spec path's (1 thread)")
-    ax.set_title("modern options over the spec path (same rounds)", fontsize=10)
+    ax.set_title("modern option sets over the spec path\n"
+                 "(1 thread; each beside a spec-path run of its own)", fontsize=10)
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(fontsize=8)
 

@@ -142,12 +142,57 @@ def bench_block() -> list[str]:
         rows.append(row + [f"{one['peak_bytes_per_particle']:.0f}"])
     lines = table(["N", "1 thread", "2 threads", "speed-up", "2 threads, passive", "speed-up",
                    "bytes/particle"], rows)
-    verdicts = [f"{t['target']}: **{'met' if t['met'] else 'MISSED'}** ("
-                + ", ".join((f["label"] + " " if f["label"] else "") + g(f["value"], 3)
-                            for f in t["figures"]) + ")" for t in b["targets"]]
-    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']}.", "",
-              "Targets judged by `make bench`: " + "; ".join(verdicts) + "."]
+    lines += ["", f"ns per particle and step, medians of the rounds, on {b['cpu']}.", ""]
+    if b.get("schemes"):
+        lines += bench_scheme_table(b) + [
+            "", "The modern option sets, each after `runs/sod.in`: ns per particle and step "
+            "on 1 thread, and the median of the rounds' ratios to a spec-path run beside "
+            "each; the 2-thread speed-ups (default / passive wait policy); 1 thread at "
+            "10⁷ over 10⁴; peak memory at 10⁷.", ""]
+    lines += ["Targets judged by `make bench`:", ""] + [
+        f"- **{'met' if t['met'] else 'not measured' if t['met'] is None else 'MISSED'}**: "
+        f"{t['target']}{verdict_figures(t['figures'])}" for t in b["targets"]]
     return lines
+
+
+def verdict_figures(figures: list[dict]) -> str:
+    """A target's figures, or for many, their range and those that miss."""
+    def named(f: dict) -> str:
+        return (f["label"] + " " if f["label"] else "") + g(f["value"], 3)
+    if not figures:
+        return ""
+    if len(figures) <= 6:
+        return ": " + ", ".join(named(f) for f in figures)
+    values = [f["value"] for f in figures]
+    missed = [named(f) for f in figures if not f["passes"]]
+    misses = (f"; {len(missed)} of them miss" if len(missed) > 6
+              else f"; missing: {', '.join(missed)}" if missed else "")
+    return f": {g(min(values), 3)}–{g(max(values), 3)} over {len(figures)} figures" + misses
+
+
+def bench_scheme_table(b: dict) -> list[str]:
+    """A row per option set of bench.json: its time and ratio to the spec
+    path at each size, its 2-thread speed-ups, O(N) and memory."""
+    scaling = {(r["scheme"], f"{r['n']:.0e}"): r for r in b.get("scheme_scaling", [])}
+    rows = []
+    for key in dict.fromkeys(r["scheme"] for r in b["schemes"]):
+        mine = sorted((r for r in b["schemes"] if r["scheme"] == key), key=lambda r: r["n"])
+        row = [f"`{' '.join(mine[0]['words'])}`"]
+        for r in mine:
+            row += [f"{r['ns_per_particle_step']:.1f}", f"{r['over_spec']:.2f}"]
+        row.append("; ".join(" / ".join(f"{s['median_of_pairs']:.2f}" for s in r["speedups"])
+                             for r in mine if r.get("speedups")) or "–")
+        small, large = scaling.get((key, "1e+04")), scaling.get((key, "1e+07"))
+        row.append(f"{large['ns_per_particle_step'] / small['ns_per_particle_step']:.2f}"
+                   if small and large else "–")
+        row.append(f"{large['peak_bytes_per_particle']:.0f}" if large else "–")
+        rows.append(row)
+    sizes = [f"{r['n']:.0e}".replace("e+0", "e") for r in
+             sorted((r for r in b["schemes"] if r["scheme"] == b["schemes"][0]["scheme"]),
+                    key=lambda r: r["n"])]
+    header = ["option set"] + [h for n in sizes for h in (f"{n}: ns", "× spec")] + [
+        "2 threads, " + "; ".join(sizes), "1e7 / 1e4", "bytes/particle"]
+    return table(header, rows)
 
 
 BLOCKS: dict[str, tuple[Callable[[], list[str]], str]] = {
