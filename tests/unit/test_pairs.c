@@ -296,6 +296,52 @@ static void far_form_kept(struct check_tally *t, const char *kernel) {
   particles_free(&p);
 }
 
+/* The grad-h solver's sums (density.c, gradh_interior) on the jittered
+ * lattice of far_form_kept, h solved for hfac: from far hints, bit for
+ * bit what they are from hints of 0 (the full form first). At hfac = 1.2
+ * (q >= 1.3 at |k| = 2) the far form holds and the hints stay 1; at
+ * hfac = 2.2 (q about 0.9 there) it fails, is summed again in full, and
+ * the hints become 0. */
+static void far_form_gradh(struct check_tally *t, const char *kernel,
+                           const char *hfac, int far_holds) {
+  struct params par;
+  struct particles p;
+  char kernel_word[64], hfac_word[64];
+  snprintf(kernel_word, sizeof kernel_word, "kernel=%s", kernel);
+  snprintf(hfac_word, sizeof hfac_word, "hfac=%s", hfac);
+  SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
+            "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
+            "xmax=0.5", "gradh=1", kernel_word, hfac_word);
+  unsigned long long s = 1729;
+  const double dx = (par.xmax - par.xmin) / p.n;
+  for (int i = 0; i < p.n; i++) {
+    p.x[i] = par.xmin + (i + 0.45 + 0.1 * uniform(&s)) * dx;
+    p.m[i] = dx;
+    p.h[i] = par.hfac * dx;
+    p.rho[i] = 1.0;
+    p.v[i] = uniform(&s) - 0.5;
+    p.u[i] = 1.0 + uniform(&s);
+    p.type[i] = PARTICLE_GAS;
+  }
+  p.nghost = 0;
+  const int n = p.n;
+  double *far = malloc(8 * (size_t)n * sizeof *far), *full = far + 4 * n;
+  if (!far)
+    exit(2);
+  sums_with_hints(&par, &p, 1, 0, far);
+  char name[160];
+  snprintf(name, sizeof name, "%s, gradh, hfac = %s: every block's density "
+           "hint %s", kernel, hfac, far_holds ? "stays far" : "turns full");
+  check_true(t, name, all_hints(p.density_far, n, far_holds));
+  sums_with_hints(&par, &p, 0, 0, full);
+  snprintf(name, sizeof name,
+           "%s, gradh, hfac = %s: h, rho, a, du/dt from far hints bit for bit "
+           "those from full ones", kernel, hfac);
+  check_true(t, name, memcmp(far, full, 4 * (size_t)n * sizeof *far) == 0);
+  free(far);
+  particles_free(&p);
+}
+
 int main(void) {
   struct check_tally t = {0, 0};
   struct params par;
@@ -366,5 +412,8 @@ int main(void) {
   far_form(&t);
   far_form_kept(&t, "cubic");
   far_form_kept(&t, "quintic");
+  far_form_gradh(&t, "cubic", "1.2", 1);
+  far_form_gradh(&t, "cubic", "2.2", 0);
+  far_form_gradh(&t, "quintic", "1.2", 1);
   return check_summary(&t, "test_pairs");
 }
