@@ -251,6 +251,44 @@ static void sums_with_hints(const struct params *par, struct particles *p,
   free(widths);
 }
 
+/* The sums from far hints (a first width of 0), then from full ones (a
+ * first width of full_width): 1 if they are the same bit for bit. *hints
+ * is 1 if the first left every block's density hint at density_hint and,
+ * unless pair_hint < 0, its pair hint at pair_hint. */
+static int far_then_full(const struct params *par, struct particles *p,
+                         int full_width, int density_hint, int pair_hint,
+                         int *hints) {
+  const int n = p->n;
+  double *far = malloc(8 * (size_t)n * sizeof *far), *full = far + 4 * n;
+  if (!far)
+    exit(2);
+  sums_with_hints(par, p, 1, 0, far);
+  *hints = all_hints(p->density_far, n, density_hint) &&
+           (pair_hint < 0 || all_hints(p->pair_far, n, pair_hint));
+  sums_with_hints(par, p, 0, full_width, full);
+  const int same = memcmp(far, full, 4 * (size_t)n * sizeof *far) == 0;
+  free(far);
+  return same;
+}
+
+/* p's gas on a lattice of spacing dx over the box, each particle moved by
+ * up to 0.05 dx, at h = h_dx dx, rho = 1 and random v and u: the state
+ * of the far-form tests. */
+static void jittered_lattice(const struct params *par, struct particles *p,
+                             double h_dx, unsigned long long seed) {
+  const double dx = (par->xmax - par->xmin) / p->n;
+  for (int i = 0; i < p->n; i++) {
+    p->x[i] = par->xmin + (i + 0.45 + 0.1 * uniform(&seed)) * dx;
+    p->m[i] = dx;
+    p->h[i] = h_dx * dx;
+    p->rho[i] = 1.0;
+    p->v[i] = uniform(&seed) - 0.5;
+    p->u[i] = 1.0 + uniform(&seed);
+    p->type[i] = PARTICLE_GAS;
+  }
+  p->nghost = 0;
+}
+
 /* The far form kept: on a jittered lattice with h about 1.2 dx (q >= 1.3
  * at |k| = 2), with varh, the sums that start from far hints keep the far
  * form (the hints stay 1) and give bit for bit the full form's: the
@@ -265,34 +303,17 @@ static void far_form_kept(struct check_tally *t, const char *kernel) {
   SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
             "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
             "xmax=0.5", "varh=1", "nh_iter=3", kernel_word);
-  unsigned long long s = 4711;
-  const double dx = (par.xmax - par.xmin) / p.n;
-  for (int i = 0; i < p.n; i++) {
-    p.x[i] = par.xmin + (i + 0.45 + 0.1 * uniform(&s)) * dx;
-    p.m[i] = dx;
-    p.h[i] = 1.2 * dx;
-    p.rho[i] = 1.0;
-    p.v[i] = uniform(&s) - 0.5;
-    p.u[i] = 1.0 + uniform(&s);
-    p.type[i] = PARTICLE_GAS;
-  }
-  p.nghost = 0;
-  const int n = p.n;
-  double *far = malloc(8 * (size_t)n * sizeof *far), *full = far + 4 * n;
-  if (!far)
-    exit(2);
-  sums_with_hints(&par, &p, 1, 0, far);
+  jittered_lattice(&par, &p, 1.2, 4711);
+  int hints;
+  const int same = far_then_full(&par, &p, 5, 1, 1, &hints);
   char name[128];
   snprintf(name, sizeof name, "%s, varh: the far form is kept in every block",
            kernel);
-  check_true(t, name, all_hints(p.density_far, n, 1) &&
-                          all_hints(p.pair_far, n, 1));
-  sums_with_hints(&par, &p, 0, 5, full);
+  check_true(t, name, hints);
   snprintf(name, sizeof name,
            "%s, varh: h, rho, a, du/dt of the far form bit for bit the full "
            "form's", kernel);
-  check_true(t, name, memcmp(far, full, 4 * (size_t)n * sizeof *far) == 0);
-  free(far);
+  check_true(t, name, same);
   particles_free(&p);
 }
 
@@ -312,33 +333,17 @@ static void far_form_gradh(struct check_tally *t, const char *kernel,
   SIM_START(&par, &p, "problem=shocktube", "dxleft=0.001", "nmax=1000",
             "eos=adiabatic", "alpha=1", "beta=2", "nbound=0", "xmin=-0.5",
             "xmax=0.5", "gradh=1", kernel_word, hfac_word);
-  unsigned long long s = 1729;
-  const double dx = (par.xmax - par.xmin) / p.n;
-  for (int i = 0; i < p.n; i++) {
-    p.x[i] = par.xmin + (i + 0.45 + 0.1 * uniform(&s)) * dx;
-    p.m[i] = dx;
-    p.h[i] = par.hfac * dx;
-    p.rho[i] = 1.0;
-    p.v[i] = uniform(&s) - 0.5;
-    p.u[i] = 1.0 + uniform(&s);
-    p.type[i] = PARTICLE_GAS;
-  }
-  p.nghost = 0;
-  const int n = p.n;
-  double *far = malloc(8 * (size_t)n * sizeof *far), *full = far + 4 * n;
-  if (!far)
-    exit(2);
-  sums_with_hints(&par, &p, 1, 0, far);
+  jittered_lattice(&par, &p, par.hfac, 1729);
+  int hints;
+  const int same = far_then_full(&par, &p, 0, far_holds, -1, &hints);
   char name[160];
   snprintf(name, sizeof name, "%s, gradh, hfac = %s: every block's density "
            "hint %s", kernel, hfac, far_holds ? "stays far" : "turns full");
-  check_true(t, name, all_hints(p.density_far, n, far_holds));
-  sums_with_hints(&par, &p, 0, 0, full);
+  check_true(t, name, hints);
   snprintf(name, sizeof name,
            "%s, gradh, hfac = %s: h, rho, a, du/dt from far hints bit for bit "
            "those from full ones", kernel, hfac);
-  check_true(t, name, memcmp(far, full, 4 * (size_t)n * sizeof *far) == 0);
-  free(far);
+  check_true(t, name, same);
   particles_free(&p);
 }
 
