@@ -98,6 +98,7 @@ struct conduction_factors {
   double rhoinv_ab, v_u; /* both the same from either side of the pair */
 };
 
+/* 1/rho_ab as the form takes it, and v_u. */
 KERNEL_INLINE struct conduction_factors
 conduction_factors_from(const struct force_constants *c, double P_a,
                         double P_b, double rho_a, double rho_b,
@@ -120,6 +121,7 @@ conduction_factors_of(const struct force_constants *c,
                        : none;
 }
 
+/* The pair's share of du_a/dt above, from its factors. */
 KERNEL_INLINE double conduction_pair(const struct force_constants *c,
                                      const struct force_particle *i,
                                      const struct force_particle *j,
