@@ -43,8 +43,8 @@ void avswitch_rates(const struct params *par, struct particles *p, int start,
 static inline double max_of(double a, double b) { return a > b ? a : b; }
 
 /* Particles [start, end) in chunks of this many: the chunk's alpha_loc
- * and decay exponents in one vectorised loop, then the exponentials (a
- * call each) and the update. */
+ * and decay exponents in one vectorised loop, the jumps in a second, and
+ * the decays (an exponential each) in a scalar loop, where there are any. */
 enum { CD10_CHUNK = 256 };
 
 void avswitch_update(const struct params *par, struct particles *p,

@@ -604,7 +604,8 @@ struct gradh_block {
  * to), whose stencils of width K lie inside [0, n): one loop across the
  * particles, the stencil unrolled for a constant K. The self term (k = 0:
  * r = q = 0, and f'(0) = 0 for every kernel) is m_i W(0) in both sums,
- * as the general term gives it for the finite h > 0 the solver keeps.
+ * as the general term gives it for a finite x_i and the finite h > 0 the
+ * solver keeps.
  * f_far and df_far are used at the offsets |k| >= STENCIL_FAR_OFFSET: the
  * sums are those of f and df if every q there is at least 1 (kernel.h).
  * Returns the least of those q (HUGE_VAL if none; a NaN q passes over). */

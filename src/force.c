@@ -100,9 +100,9 @@ struct conduction_factors {
 
 /* 1/rho_ab as the form takes it, and v_u. */
 KERNEL_INLINE struct conduction_factors
-conduction_factors_from(const struct force_constants *c, double P_a,
-                        double P_b, double rho_a, double rho_b,
-                        double half_rhoinv_a, double half_rhoinv_b) {
+conduction_factors_of_values(const struct force_constants *c, double P_a,
+                             double P_b, double rho_a, double rho_b,
+                             double half_rhoinv_a, double half_rhoinv_b) {
   struct conduction_factors f;
   f.rhoinv_ab = c->vsig_form ? half_rhoinv_a + half_rhoinv_b
                              : 2.0 / (rho_a + rho_b);
@@ -112,13 +112,14 @@ conduction_factors_from(const struct force_constants *c, double P_a,
 
 /* The pair's factors (zeros without the conductivity, c->conduction). */
 KERNEL_INLINE struct conduction_factors
-conduction_factors_of(const struct force_constants *c,
-                      const struct force_particle *i,
-                      const struct force_particle *j) {
+conduction_factors_of_pair(const struct force_constants *c,
+                           const struct force_particle *i,
+                           const struct force_particle *j) {
   const struct conduction_factors none = {0.0, 0.0};
-  return c->conduction ? conduction_factors_from(c, i->P, j->P, i->rho, j->rho,
-                                                 i->half_rhoinv, j->half_rhoinv)
-                       : none;
+  if (!c->conduction)
+    return none;
+  return conduction_factors_of_values(c, i->P, j->P, i->rho, j->rho,
+                                      i->half_rhoinv, j->half_rhoinv);
 }
 
 /* The pair's share of du_a/dt above, from its factors. */
@@ -249,9 +250,9 @@ KERNEL_INLINE struct pair_terms force_pair_vsig(kernel_slope df,
 /* The pair terms of the form in use (c->vsig_form, a constant where the
  * loops are made), with the conductivity's factors of the pair (cf). */
 KERNEL_INLINE struct pair_terms
-force_pair_with(kernel_slope df, const struct force_constants *c,
-                const struct force_particle *i, const struct force_particle *j,
-                double rhat, struct conduction_factors cf) {
+force_pair_given(kernel_slope df, const struct force_constants *c,
+                 const struct force_particle *i, const struct force_particle *j,
+                 double rhat, struct conduction_factors cf) {
   return c->vsig_form ? force_pair_vsig(df, c, i, j, rhat, cf)
                       : force_pair(df, c, i, j, rhat, cf);
 }
@@ -262,8 +263,8 @@ KERNEL_INLINE struct pair_terms force_pair_of(kernel_slope df,
                                               const struct force_particle *i,
                                               const struct force_particle *j,
                                               double rhat) {
-  const struct conduction_factors cf = conduction_factors_of(c, i, j);
-  return force_pair_with(df, c, i, j, rhat, cf);
+  const struct conduction_factors cf = conduction_factors_of_pair(c, i, j);
+  return force_pair_given(df, c, i, j, rhat, cf);
 }
 
 /* sum += t: the sums add; mu keeps the most negative (the fastest
@@ -429,7 +430,7 @@ KERNEL_INLINE void force_window_pairs_fill(const struct force_constants *c,
   for (int d = 1; d <= K; d++) {
 #pragma omp simd
     for (int s = 0; s < len - d; s++) {
-      const struct conduction_factors f = conduction_factors_from(
+      const struct conduction_factors f = conduction_factors_of_values(
           c, w->P[s], w->P[s + d], w->rho[s], w->rho[s + d],
           w->half_rhoinv[s], w->half_rhoinv[s + d]);
       w->pairs[d - 1].rhoinv_ab[s] = f.rhoinv_ab;
@@ -484,12 +485,13 @@ KERNEL_INLINE double force_interior(kernel_slope df, kernel_slope df_far,
       const struct conduction_factors cf = force_window_conduction(c, w, i, k);
       if (k <= -STENCIL_FAR_OFFSET || k >= STENCIL_FAR_OFFSET) {
         const struct pair_terms t =
-            force_pair_with(df_far, c, &pi, &pj, rhat, cf);
+            force_pair_given(df_far, c, &pi, &pj, rhat, cf);
         q_far = t.qi < q_far ? t.qi : q_far; /* each: a NaN passes over */
         q_far = t.qj < q_far ? t.qj : q_far;
         pair_terms_add(&sum, &t);
       } else {
-        const struct pair_terms t = force_pair_with(df, c, &pi, &pj, rhat, cf);
+        const struct pair_terms t =
+            force_pair_given(df, c, &pi, &pj, rhat, cf);
         pair_terms_add(&sum, &t);
       }
     }

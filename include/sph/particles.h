@@ -64,7 +64,8 @@ struct particles {
    * least 1 at every stencil offset |k| >= STENCIL_FAR_OFFSET, so that
    * the next ones try the kernel's far form there (kernel.h); a hint for
    * speed only: the numbers are the same either way. Only the vectorised
-   * loops of stencils up to 4 wide set it; other blocks keep theirs. */
+   * loops set it (stencils up to 4 wide; the grad-h solver's, up to 6);
+   * other blocks keep theirs. */
   int *density_far;
   int *pair_far;
   /* Per block: the timestep's rates of its gas particles (timestep.h),

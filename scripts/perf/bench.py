@@ -87,10 +87,11 @@ def best_words() -> tuple[str, ...]:
 
 @dataclass(frozen=True)
 class Scheme:
-    """An option set of the modern mode, timed on 1 thread beside the spec
-    path in the same rounds: its key in bench.json, its words (after
-    runs/sod.in), and the most its time per particle and step may be over
-    the spec path's (issue: the research options at the spec path's speed)."""
+    """An option set of the modern mode, timed beside the spec path in the
+    same rounds (run_schemes): its key in bench.json, its words (after
+    runs/sod.in), and the most its 1-thread time per particle and step may
+    be over the spec path's (issue: the research options at the spec
+    path's speed)."""
     key: str
     words: tuple[str, ...]
     limit: float
@@ -202,7 +203,7 @@ def near_one_of(n: int, sizes: tuple[float, ...]) -> bool:
 class SchemeRuns:
     """The option sets' runs of the scheme rounds, by (key, n): each
     1-thread run with the spec-path run beside it (pairs), the 2-thread
-    runs right after it, by (key, n, policy) (two), and the 1-thread runs
+    runs after the pair, by (key, n, policy) (two), and the 1-thread runs
     at SCHEME_SCALING_SIZES (scaling)."""
     pairs: dict = field(default_factory=lambda: defaultdict(list))
     two: dict = field(default_factory=lambda: defaultdict(list))
@@ -234,7 +235,7 @@ def scheme_rows_of(schemes: list[Scheme], policies: list[str],
     """Per scheme and size of SCHEME_SIZES: its time, the median of its
     rounds' ratios to the spec path's run beside it, and its 2-thread
     speed-ups (the median of the ratios of its 1-thread run to the
-    2-thread run right after); and per scheme and size of
+    2-thread run after it, within seconds); and per scheme and size of
     SCHEME_SCALING_SIZES its time and peak memory."""
     rows, scaling = [], []
     for scheme in schemes:
@@ -274,7 +275,7 @@ def measure(sizes: list[int], repeats: int, outdir: Path, policies: list[str],
     of its own right beside it (the spec path first in even rounds, the
     scheme first in odd ones: the host's drift over the seconds of the
     other schemes' runs, and its trend within a pair, both left out) and
-    a 2-thread run under each policy right after; at SCHEME_SCALING_SIZES
+    a 2-thread run under each policy after the pair; at SCHEME_SCALING_SIZES
     it runs on 1 thread. The last two lists are scheme_rows_of's."""
     runs = {n: {"one": [], **{policy: [] for policy in policies}} for n in sizes}
     got = SchemeRuns()
@@ -567,8 +568,9 @@ def main(argv: list[str] | None = None) -> int:
                             default=None, help=probe.help)
     parser.add_argument("--schemes", nargs="*", default=[s.key for s in SCHEMES],
                         choices=[s.key for s in SCHEMES],
-                        help="option sets timed beside the spec path at N = 1e5, 1e6 "
-                             "(none: give --schemes alone)")
+                        help="option sets timed beside the spec path (1 and 2 threads at "
+                             "N = 1e5, 1e6; 1 thread at 1e4, 1e7; none: give --schemes "
+                             "alone)")
     parser.add_argument("--scheme-rounds", type=int, default=5,
                         help="the rounds (the first ones) that time the schemes")
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "bench")
