@@ -5,6 +5,7 @@
 
 #include "sph/error.h"
 #include "sph/kernel.h"
+#include "sph/problems.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -472,22 +473,8 @@ int params_check(struct params *p) {
     rc = error_report_key(p->origin[params_find("gamma")], "gamma",
                           "value %g must be > 1 for eos = adiabatic",
                           p->gamma);
-  if ((p->problem == PROBLEM_NOH || p->problem == PROBLEM_SEDOV ||
-       p->problem == PROBLEM_BLASTWAVE) &&
-      p->eos != EOS_ADIABATIC) {
-    char name[PARAMS_STRLEN];
-    params_format_value(p, params_find("problem"), name, sizeof name);
-    rc = error_report_key(p->origin[params_find("eos")], "eos",
-                          "value isothermal: problem %s (%s) needs eos = "
-                          "adiabatic",
-                          name, p->origin[params_find("problem")]);
-  }
-  if (params_problem_is_tube(p->problem) &&
-      !(p->xmin < p->x0 && p->x0 < p->xmax))
-    rc = error_report_key(p->origin[params_find("x0")], "x0",
-                          "value %g is outside the domain: the diaphragm "
-                          "needs xmin < x0 < xmax (xmin = %g, xmax = %g)",
-                          p->x0, p->xmin, p->xmax);
+  if (problems_check(p) != 0)
+    rc = -1;
   if (!(p->l1xmin < p->l1xmax))
     rc = error_report_key(p->origin[params_find("l1xmax")], "l1xmax",
                           "value %g must be greater than l1xmin = %g",
@@ -522,7 +509,7 @@ int params_check_setup(const struct params *p, int n, int nghost_max) {
                             "particles and needs room for %d ghosts (set "
                             "nmax >= %d)",
                             p->nmax, n, nghost_max, n + nghost_max);
-  if (params_problem_is_tube(p->problem) && p->boundary != BOUNDARY_WALL &&
+  if (problems_get(p->problem)->tube && p->boundary != BOUNDARY_WALL &&
       2 * p->nbound >= n)
     return error_report_key(p->origin[params_find("nbound")], "nbound",
                             "value %d must be smaller than half of n = %d",

@@ -362,25 +362,25 @@ static int blastwave_setup(const struct params *par, struct particles *p) {
 
 /* The order follows enum problem_kind and the `problem` choices. */
 static const struct problem TABLE[] = {
-    {"wave", "periodic isothermal linear standing wave (steps 2-12)", 1,
+    {"wave", "periodic isothermal linear standing wave (steps 2-12)", 1, 0,
      wave_setup, wave_size, wave_exact, NULL},
     {"shocktube",
      "Riemann problem with the diaphragm at x = x0; fixed or moving "
      "boundary particles, or reflecting walls "
      "(steps 13-20)",
-     0, tube_problem_setup, tube_problem_size, shock_exact, shock_tube},
+     0, 0, tube_problem_setup, tube_problem_size, shock_exact, shock_tube},
     {"noh",
      "Noh's planar wall shock: cold gas at speed vin toward x0 from both "
      "sides (boundary = moving)",
-     0, tube_problem_setup, tube_problem_size, noh_exact, noh_tube},
+     0, 1, tube_problem_setup, tube_problem_size, noh_exact, noh_tube},
     {"sedov",
      "planar Sedov-Taylor blast: energy eblast in the 2 nblast particles "
      "around x0 of a cold uniform gas",
-     0, sedov_setup, tube_problem_size, sedov_exact, sedov_tube},
+     0, 1, sedov_setup, tube_problem_size, sedov_exact, sedov_tube},
     {"blastwave",
      "Woodward & Colella's interacting blast waves between walls (no "
      "exact solution)",
-     0, blastwave_setup, tube_problem_size, NULL, blastwave_tube},
+     0, 1, blastwave_setup, tube_problem_size, NULL, blastwave_tube},
 };
 
 int problems_count(void) { return (int)(sizeof TABLE / sizeof TABLE[0]); }
@@ -388,3 +388,19 @@ int problems_count(void) { return (int)(sizeof TABLE / sizeof TABLE[0]); }
 const struct problem *problems_entry(int i) { return &TABLE[i]; }
 
 const struct problem *problems_get(int kind) { return &TABLE[kind]; }
+
+int problems_check(const struct params *par) {
+  const struct problem *prob = problems_get(par->problem);
+  int rc = 0;
+  if (prob->adiabatic_only && par->eos != EOS_ADIABATIC)
+    rc = error_report_key(par->origin[params_find("eos")], "eos",
+                          "value isothermal: problem %s (%s) needs eos = "
+                          "adiabatic",
+                          prob->name, par->origin[params_find("problem")]);
+  if (prob->tube && !(par->xmin < par->x0 && par->x0 < par->xmax))
+    rc = error_report_key(par->origin[params_find("x0")], "x0",
+                          "value %g is outside the domain: the diaphragm "
+                          "needs xmin < x0 < xmax (xmin = %g, xmax = %g)",
+                          par->x0, par->xmin, par->xmax);
+  return rc;
+}

@@ -18,12 +18,6 @@ enum problem_kind {
   PROBLEM_SEDOV = 3,
   PROBLEM_BLASTWAVE = 4
 };
-/* Every problem but the wave is a tube: gas on [xmin, xmax] split at x0,
- * with boundary particles or walls at its ends (problems.c). */
-static inline int params_problem_is_tube(int problem) {
-  return problem != PROBLEM_WAVE;
-}
-
 enum eos_kind { EOS_ISOTHERMAL = 0, EOS_ADIABATIC = 1 };
 enum avswitch_kind {
   AVSWITCH_NONE = 0,

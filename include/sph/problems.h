@@ -23,6 +23,7 @@ struct problem {
   const char *name; /* as given to `problem =` */
   const char *doc;
   int periodic; /* 1: periodic ghosts; 0: fixed boundary particles */
+  int adiabatic_only; /* 1: its gas has internal energy (eos = adiabatic) */
   /* Places the particles; n is an output (spec step 2). Returns n, or -1
    * with a message when they do not fit in nmax. */
   int (*setup)(const struct params *par, struct particles *p);
@@ -39,6 +40,11 @@ struct problem {
 
 /* The entry for par->problem. */
 const struct problem *problems_get(int kind);
+
+/* What the entry for par->problem asks of the parameters: the equation
+ * of state it needs, and a tube's diaphragm x0 inside [xmin, xmax].
+ * Reports every failure (file, line, key) and returns -1, or returns 0. */
+int problems_check(const struct params *par);
 
 /* Number of entries, and entry i (for tests and --help). */
 int problems_count(void);
