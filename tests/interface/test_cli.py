@@ -92,6 +92,21 @@ def test_bad_diaphragm_window_and_boundary_are_refused(tmp_path, words, expect):
     assert not out.exists(), "nothing may be written for a bad input"
 
 
+@pytest.mark.parametrize("problem", ["noh", "sedov", "blastwave"])
+def test_problems_of_adiabatic_gas_refuse_isothermal(tmp_path, problem):
+    """Noh, Sedov and the blast waves carry internal energy: the problem
+    table marks them adiabatic only, and eos = isothermal is refused with
+    the problem's name and the line that chose it."""
+    out = tmp_path / "out"
+    result = run([ROOT / "runs" / f"{problem}.in", "eos=isothermal",
+                  f"outdir={out}"], tmp_path)
+    assert result.returncode == 2, result.stderr
+    for fragment in ["'eos'", f"problem {problem} (", f"runs/{problem}.in:",
+                     "needs eos = adiabatic"]:
+        assert fragment in result.stderr, result.stderr
+    assert not out.exists(), "nothing may be written for a bad input"
+
+
 def test_missing_file(tmp_path):
     result = run([tmp_path / "nope.in"], tmp_path)
     assert result.returncode != 0
