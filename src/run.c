@@ -99,10 +99,8 @@ static double ns_per_particle_step(const struct run_summary *s) {
          ((double)r->p.n * (double)r->steps_run);
 }
 
-/* The warning of a set-up that runs but is probably not what was meant,
- * or NULL: fixed boundary particles (v = 0, step 14) beside gas that
- * moves, which then meets them as walls that launch waves into the tube
- * and do work on it (boundary = moving keeps the gas's velocity). */
+/* 1 if the problem is a tube whose gas moves at either end (its left or
+ * right state has v != 0). */
 static int gas_moves_at_ends(const struct problem *prob,
                              const struct params *par) {
   if (!prob->tube)
@@ -111,6 +109,10 @@ static int gas_moves_at_ends(const struct problem *prob,
   return t.left.v != 0.0 || t.right.v != 0.0;
 }
 
+/* The warning of a set-up that runs but is probably not what was meant,
+ * or NULL: fixed boundary particles (v = 0, step 14) beside gas that
+ * moves, which then meets them as walls that launch waves into the tube
+ * and do work on it (boundary = moving keeps the gas's velocity). */
 static const char *setup_warning(const struct params *par) {
   if (par->boundary == BOUNDARY_FIXED && par->nbound > 0 &&
       gas_moves_at_ends(problems_get(par->problem), par))
