@@ -63,3 +63,8 @@ int error_into(char *errbuf, int errlen, const char *fmt, ...) {
   }
   return -1;
 }
+
+void error_clear(char *errbuf, int errlen) {
+  if (errbuf != NULL && errlen > 0)
+    errbuf[0] = '\0';
+}

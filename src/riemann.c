@@ -19,7 +19,6 @@
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 
 /* The side of the contact a wave lives on, used as the sign of the wave's
@@ -32,11 +31,6 @@ enum {
   BRACKET_MAX_STEPS = 12     /* steps double: reaches e^(+-4095) */
 };
 static const double ROOT_TOLERANCE = 4.0 * DBL_EPSILON; /* in ln(unknown) */
-
-static void clear_error(char *errbuf, int errlen) {
-  if (errbuf != NULL && errlen > 0)
-    errbuf[0] = '\0';
-}
 
 /* ------------------------------------------------------------------------ */
 /* Root finding: bracket and Brent for a monotone increasing function       */
@@ -67,10 +61,10 @@ static int bracket_increasing_root(gsl_function *function, double *lo,
   }
   if (!(isfinite(*f_lo) && isfinite(*f_hi) && *f_lo <= 0.0 && *f_hi >= 0.0))
     return error_into(errbuf, errlen,
-                "riemann: cannot bracket the star-region root "
-                "(ln x in [%g, %g], f = %g, %g): star state outside the "
-                "floating-point range (near vacuum?)",
-                *lo, *hi, *f_lo, *f_hi);
+                      "riemann: cannot bracket the star-region root "
+                      "(ln x in [%g, %g], f = %g, %g): star state outside the "
+                      "floating-point range (near vacuum?)",
+                      *lo, *hi, *f_lo, *f_hi);
   return 0;
 }
 
@@ -85,11 +79,10 @@ static int brent_root(gsl_function *function, double lo, double hi,
   if (status != GSL_SUCCESS) {
     gsl_root_fsolver_free(solver);
     return error_into(errbuf, errlen, "riemann: gsl_root_fsolver_set: %s",
-                gsl_strerror(status));
+                      gsl_strerror(status));
   }
   status = GSL_CONTINUE;
-  for (iteration = 0;
-       status == GSL_CONTINUE && iteration < ROOT_MAX_ITERATIONS;
+  for (iteration = 0; status == GSL_CONTINUE && iteration < ROOT_MAX_ITERATIONS;
        ++iteration) {
     status = gsl_root_fsolver_iterate(solver);
     if (status != GSL_SUCCESS)
@@ -102,11 +95,11 @@ static int brent_root(gsl_function *function, double lo, double hi,
   gsl_root_fsolver_free(solver);
   if (status == GSL_CONTINUE)
     return error_into(errbuf, errlen,
-                "riemann: Brent did not converge in %d iterations",
-                ROOT_MAX_ITERATIONS);
+                      "riemann: Brent did not converge in %d iterations",
+                      ROOT_MAX_ITERATIONS);
   if (status != GSL_SUCCESS)
     return error_into(errbuf, errlen, "riemann: Brent iteration: %s",
-                gsl_strerror(status));
+                      gsl_strerror(status));
   return 0;
 }
 
@@ -222,15 +215,16 @@ static double ideal_star_density(double P_star,
 static int ideal_check_input(const struct riemann_problem *problem,
                              char *errbuf, int errlen) {
   if (!(isfinite(problem->gamma) && problem->gamma > 1.0))
-    return error_into(errbuf, errlen, "riemann: ideal gas needs gamma > 1 (got %g)",
-                problem->gamma);
-  if (!state_is_valid(&problem->left, 1) ||
-      !state_is_valid(&problem->right, 1))
     return error_into(errbuf, errlen,
-                "riemann: ideal gas needs finite states with rho > 0, P > 0 "
-                "(left %g %g %g, right %g %g %g)",
-                problem->left.rho, problem->left.v, problem->left.P,
-                problem->right.rho, problem->right.v, problem->right.P);
+                      "riemann: ideal gas needs gamma > 1 (got %g)",
+                      problem->gamma);
+  if (!state_is_valid(&problem->left, 1) || !state_is_valid(&problem->right, 1))
+    return error_into(
+        errbuf, errlen,
+        "riemann: ideal gas needs finite states with rho > 0, P > 0 "
+        "(left %g %g %g, right %g %g %g)",
+        problem->left.rho, problem->left.v, problem->left.P, problem->right.rho,
+        problem->right.v, problem->right.P);
   return 0;
 }
 
@@ -247,10 +241,10 @@ static int ideal_check_no_vacuum(const struct riemann_problem *problem,
   const double du = problem->right.v - problem->left.v;
   if (!(du_crit > du))
     return error_into(errbuf, errlen,
-                "riemann: the initial states generate a vacuum "
-                "(v_R - v_L = %g >= 2 (c_L + c_R)/(gamma - 1) = %g, "
-                "Toro eq. 4.40)",
-                du, du_crit);
+                      "riemann: the initial states generate a vacuum "
+                      "(v_R - v_L = %g >= 2 (c_L + c_R)/(gamma - 1) = %g, "
+                      "Toro eq. 4.40)",
+                      du, du_crit);
   return 0;
 }
 
@@ -358,14 +352,15 @@ static int isothermal_check_input(const struct riemann_problem *problem,
                                   char *errbuf, int errlen) {
   if (!(isfinite(problem->cs) && problem->cs > 0.0))
     return error_into(errbuf, errlen,
-                "riemann: isothermal gas needs cs > 0 (got %g)", problem->cs);
-  if (!state_is_valid(&problem->left, 0) ||
-      !state_is_valid(&problem->right, 0))
-    return error_into(errbuf, errlen,
-                "riemann: isothermal gas needs finite states with rho > 0 "
-                "(left %g %g, right %g %g)",
-                problem->left.rho, problem->left.v, problem->right.rho,
-                problem->right.v);
+                      "riemann: isothermal gas needs cs > 0 (got %g)",
+                      problem->cs);
+  if (!state_is_valid(&problem->left, 0) || !state_is_valid(&problem->right, 0))
+    return error_into(
+        errbuf, errlen,
+        "riemann: isothermal gas needs finite states with rho > 0 "
+        "(left %g %g, right %g %g)",
+        problem->left.rho, problem->left.v, problem->right.rho,
+        problem->right.v);
   return 0;
 }
 
@@ -384,10 +379,10 @@ static int isothermal_check_representable(
   if (log_rho_two_rarefactions < log(DBL_MIN) &&
       log_rho_two_rarefactions < fmin(log_rho_L, log_rho_R))
     return error_into(errbuf, errlen,
-                "riemann: isothermal star density exp(%g) underflows "
-                "(v_R - v_L = %g is too large for cs = %g)",
-                log_rho_two_rarefactions, problem->right.v - problem->left.v,
-                problem->cs);
+                      "riemann: isothermal star density exp(%g) underflows "
+                      "(v_R - v_L = %g is too large for cs = %g)",
+                      log_rho_two_rarefactions,
+                      problem->right.v - problem->left.v, problem->cs);
   return 0;
 }
 
@@ -506,7 +501,7 @@ int riemann_solve(const struct riemann_problem *problem,
                   struct riemann_solution *solution, char *errbuf,
                   int errlen) {
   int status;
-  clear_error(errbuf, errlen);
+  error_clear(errbuf, errlen);
   if (problem == NULL || solution == NULL)
     return error_into(errbuf, errlen, "riemann: NULL problem or solution");
   solution->problem = *problem;

@@ -52,7 +52,6 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 
 enum {
@@ -139,7 +138,7 @@ static int compute_alpha(struct sedov *s, char *errbuf, int errlen) {
   workspace = gsl_integration_workspace_alloc(QUADRATURE_INTERVALS);
   if (workspace == NULL)
     return error_into(errbuf, errlen,
-                "sedov_init: gsl_integration_workspace_alloc failed");
+                      "sedov_init: gsl_integration_workspace_alloc failed");
   integrand.function = energy_integrand;
   integrand.params = s;
   status = gsl_integration_qagil(&integrand, 0.0, 0.0, QUADRATURE_TOLERANCE,
@@ -147,14 +146,16 @@ static int compute_alpha(struct sedov *s, char *errbuf, int errlen) {
                                  &abserr);
   gsl_integration_workspace_free(workspace);
   if (status != GSL_SUCCESS)
-    return error_into(errbuf, errlen,
-                "sedov_init: energy integral at gamma = %.10g: GSL qagil: %s",
-                s->gamma, gsl_strerror(status));
+    return error_into(
+        errbuf, errlen,
+        "sedov_init: energy integral at gamma = %.10g: GSL qagil: %s", s->gamma,
+        gsl_strerror(status));
   s->alpha = 16.0 / (9.0 * (s->gamma * s->gamma - 1.0)) * integral;
   if (!(isfinite(s->alpha) && s->alpha > 0.0))
-    return error_into(errbuf, errlen,
-                "sedov_init: energy integral at gamma = %.10g gave alpha = %g",
-                s->gamma, s->alpha);
+    return error_into(
+        errbuf, errlen,
+        "sedov_init: energy integral at gamma = %.10g gave alpha = %g",
+        s->gamma, s->alpha);
   return 0;
 }
 
@@ -162,23 +163,24 @@ int sedov_init(struct sedov *s, double gamma, double rho0, double E,
                char *errbuf, int errlen) {
   gsl_error_handler_t *previous_handler;
   int status;
-  if (errbuf != NULL && errlen > 0)
-    errbuf[0] = '\0';
+  error_clear(errbuf, errlen);
   if (!(isfinite(gamma) && gamma > 1.0))
     return error_into(errbuf, errlen,
-                "sedov_init: gamma = %.10g: expected a finite gamma > 1",
-                gamma);
+                      "sedov_init: gamma = %.10g: expected a finite gamma > 1",
+                      gamma);
   if (fabs(gamma - 2.0) < GAMMA_TWO_EXCLUDED)
-    return error_into(errbuf, errlen,
-                "sedov_init: gamma = %.10g: gamma within %g of 2 is a special "
-                "case of the planar solution that is not implemented",
-                gamma, GAMMA_TWO_EXCLUDED);
+    return error_into(
+        errbuf, errlen,
+        "sedov_init: gamma = %.10g: gamma within %g of 2 is a special "
+        "case of the planar solution that is not implemented",
+        gamma, GAMMA_TWO_EXCLUDED);
   if (!(isfinite(rho0) && rho0 > 0.0))
     return error_into(errbuf, errlen,
-                "sedov_init: rho0 = %g: expected a finite density > 0", rho0);
+                      "sedov_init: rho0 = %g: expected a finite density > 0",
+                      rho0);
   if (!(isfinite(E) && E > 0.0))
     return error_into(errbuf, errlen,
-                "sedov_init: E = %g: expected a finite energy > 0", E);
+                      "sedov_init: E = %g: expected a finite energy > 0", E);
   s->gamma = gamma;
   s->rho0 = rho0;
   s->E = E;

@@ -8,12 +8,6 @@
 #define SPH_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else
 #define SPH_PRINTF(a, b)
-/* For code that reports to its caller rather than to the user (the exact
- * solvers): the message into errbuf (if not NULL, errlen > 0), nothing
- * printed. Returns -1. */
-int error_into(char *errbuf, int errlen, const char *fmt, ...)
-    SPH_PRINTF(3, 4);
-
 #endif
 
 /* Prints "sph1d: error: <message>" and a newline on stderr, after
@@ -38,5 +32,8 @@ int error_report_item(const char *where, const char *kind, const char *name,
  * printed. Returns -1. */
 int error_into(char *errbuf, int errlen, const char *fmt, ...)
     SPH_PRINTF(3, 4);
+
+/* Empties errbuf (if not NULL, errlen > 0): no message yet. */
+void error_clear(char *errbuf, int errlen);
 
 #endif
