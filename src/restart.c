@@ -475,10 +475,15 @@ static int check_open(struct restart_snapshot *s, struct params *par) {
   return rc ? -1 : 0;
 }
 
-static int open_with(struct restart_snapshot *s, const char *path,
-                     hid_t fapl, struct params *par) {
+/* s as no snapshot: nothing read, no file open. */
+static void snapshot_reset(struct restart_snapshot *s) {
   memset(s, 0, sizeof *s);
   s->file = -1;
+}
+
+static int open_with(struct restart_snapshot *s, const char *path,
+                     hid_t fapl, struct params *par) {
+  snapshot_reset(s);
   if (strlen(path) >= sizeof s->path)
     return error_report("'%.500s...': the snapshot's name is too long",
                         path);
@@ -509,18 +514,14 @@ int restart_open(struct restart_snapshot *s, const char *path,
 
 int restart_open_image(struct restart_snapshot *s, const char *name,
                        const void *image, size_t size, struct params *par) {
-  if (!image || size == 0) { /* no image: HDF5 would open the file on disk */
-    memset(s, 0, sizeof *s);
-    s->file = -1;
+  snapshot_reset(s);
+  if (!image || size == 0) /* no image: HDF5 would open the file on disk */
     return error_report("cannot open snapshot '%s': its image is empty", name);
-  }
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 16, 0) < 0 ||
       H5Pset_file_image(fapl, (void *)image, size) < 0) {
     if (fapl >= 0)
       H5Pclose(fapl);
-    memset(s, 0, sizeof *s);
-    s->file = -1;
     return error_report("'%s': cannot make an HDF5 file image", name);
   }
   const int rc = open_with(s, name, fapl, par);
@@ -647,13 +648,12 @@ static int check_positions(const struct value_check *c, const double *x) {
   if (check_numbers(c, "x", x, FINITE) != 0)
     return -1;
   const struct params *par = c->par;
-  const int ghosts = problems_get(par->problem)->periodic ||
-                     par->boundary == BOUNDARY_WALL;
+  const int periodic = problems_get(par->problem)->periodic;
+  const int ghosts = periodic || par->boundary == BOUNDARY_WALL;
   char expected[160];
   snprintf(expected, sizeof expected,
            "a position in the domain [%g, %g]: the run has %s", par->xmin,
-           par->xmax,
-           problems_get(par->problem)->periodic ? "a periodic box" : "walls");
+           par->xmax, periodic ? "a periodic box" : "walls");
   for (int i = 0; i < c->s->n; i++) {
     if (ghosts && !(x[i] >= par->xmin && x[i] <= par->xmax))
       return value_error(c, "x", i, x[i], expected);
