@@ -340,23 +340,39 @@ def one_thread_time(summary: dict) -> list[tuple[str, float]]:
     return [("", r["ns_per_particle_step"]) for r in one_thread_at(summary, 1e6)]
 
 
+# The limits the spec path and every option set are held to alike.
+SPEEDUP_MIN = 1.8  # 2 threads over 1, N >= 1e5
+ORDER_N_MAX = 1.5  # 1 thread, its time at 1e7 over its time at 1e4
+BYTES_MAX = 200.0  # peak bytes per particle at 1e7
+
+
+def large_over_small(rows: list[dict]) -> list[float]:
+    """The time per particle and step at 1e7 over that at 1e4 (1-thread
+    rows), if both were run."""
+    small, large = at_size(rows, 1e4), at_size(rows, 1e7)
+    if not (small and large):
+        return []
+    return [large[0]["ns_per_particle_step"] / small[0]["ns_per_particle_step"]]
+
+
+def peak_at_1e7(rows: list[dict]) -> list[float]:
+    """The largest peak memory per particle of the rows at 1e7, if any."""
+    rows = at_size(rows, 1e7)
+    return [max(r["peak_bytes_per_particle"] for r in rows)] if rows else []
+
+
 def two_thread_speedups(summary: dict) -> list[tuple[str, float]]:
     return [(f"{power_of_ten(s['n'])} {s['policy']}", s["median_of_pairs"])
             for s in summary["speedups"] if s["n"] >= 0.9e5]
 
 
 def order_n(summary: dict) -> list[tuple[str, float]]:
-    small, large = one_thread_at(summary, 1e4), one_thread_at(summary, 1e7)
-    if not (small and large):
-        return []
-    return [("", large[0]["ns_per_particle_step"] / small[0]["ns_per_particle_step"])]
+    one = [r for r in summary["results"] if r["threads"] == 1]
+    return [("", x) for x in large_over_small(one)]
 
 
 def memory_at_1e7(summary: dict) -> list[tuple[str, float]]:
-    rows = at_size(summary["results"], 1e7)
-    if not rows:
-        return []
-    return [("", max(r["peak_bytes_per_particle"] for r in rows))]
+    return [("", x) for x in peak_at_1e7(summary["results"])]
 
 
 def snapshot_over_steps(summary: dict) -> list[tuple[str, float]]:
@@ -389,19 +405,14 @@ def scheme_sizes(summary: dict) -> dict[str, list[dict]]:
 
 def scheme_order_n(summary: dict) -> list[tuple[str, float]]:
     """Every scheme's 1-thread time at 1e7 over its time at 1e4."""
-    figures = []
-    for key, rows in scheme_sizes(summary).items():
-        small, large = at_size(rows, 1e4), at_size(rows, 1e7)
-        if small and large:
-            figures.append((key, large[0]["ns_per_particle_step"]
-                            / small[0]["ns_per_particle_step"]))
-    return figures
+    return [(key, x) for key, rows in scheme_sizes(summary).items()
+            for x in large_over_small(rows)]
 
 
 def scheme_memory(summary: dict) -> list[tuple[str, float]]:
     """Every scheme's peak bytes per particle at 1e7."""
-    return [(key, max(r["peak_bytes_per_particle"] for r in at_size(rows, 1e7)))
-            for key, rows in scheme_sizes(summary).items() if at_size(rows, 1e7)]
+    return [(key, x) for key, rows in scheme_sizes(summary).items()
+            for x in peak_at_1e7(rows)]
 
 
 def scheme_ratios(key: str) -> Callable[[dict], list[tuple[str, float]]]:
@@ -413,23 +424,25 @@ def scheme_ratios(key: str) -> Callable[[dict], list[tuple[str, float]]]:
     return figures
 
 
+SPEEDUP_TARGET = (f"2 threads at N >= 1e5: at least {SPEEDUP_MIN:g} times as fast as 1 "
+                  "(median of the rounds' ratios)")
+ORDER_N_TARGET = f"O(N): 1 thread at N = 1e7 at most {ORDER_N_MAX:g} times its time at 1e4"
+MEMORY_TARGET = f"peak memory at N = 1e7: at most {BYTES_MAX:g} bytes per particle"
+
 TARGETS = (
     Target("1 thread at N = 1e6: at most 40 ns per particle and step",
            one_thread_time, operator.le, 40.0, 2),
-    Target("2 threads at N >= 1e5: at least 1.8 times as fast as 1 (median of "
-           "the rounds' ratios)", two_thread_speedups, operator.ge, 1.8, 4),
-    Target("O(N): 1 thread at N = 1e7 at most 1.5 times its time at 1e4",
-           order_n, operator.le, 1.5, 3),
-    Target("peak memory at N = 1e7: at most 200 bytes per particle",
-           memory_at_1e7, operator.le, 200.0, 0),
+    Target(SPEEDUP_TARGET, two_thread_speedups, operator.ge, SPEEDUP_MIN, 4),
+    Target(ORDER_N_TARGET, order_n, operator.le, ORDER_N_MAX, 3),
+    Target(MEMORY_TARGET, memory_at_1e7, operator.le, BYTES_MAX, 0),
     Target("a snapshot of 1e6 particles: less time than 5 steps",
            snapshot_over_steps, operator.lt, 1.0, 3),
-    Target("every option set, 2 threads at N >= 1e5: at least 1.8 times as fast as 1 "
-           "(median of the rounds' ratios)", scheme_speedups, operator.ge, 1.8, 4),
-    Target("every option set, O(N): 1 thread at N = 1e7 at most 1.5 times its time "
-           "at 1e4", scheme_order_n, operator.le, 1.5, 3),
-    Target("every option set, peak memory at N = 1e7: at most 200 bytes per particle",
-           scheme_memory, operator.le, 200.0, 0),
+    Target("every option set, " + SPEEDUP_TARGET, scheme_speedups, operator.ge,
+           SPEEDUP_MIN, 4),
+    Target("every option set, " + ORDER_N_TARGET, scheme_order_n, operator.le,
+           ORDER_N_MAX, 3),
+    Target("every option set, " + MEMORY_TARGET, scheme_memory, operator.le,
+           BYTES_MAX, 0),
 ) + tuple(
     Target(f"{' '.join(s.words)}: at most {s.limit:g} times the spec path's time "
            "(1 thread, median of the rounds' ratios)", scheme_ratios(s.key), operator.le,
